@@ -1,0 +1,101 @@
+#include "cli_util.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "bulkshift/core/checkpoint.hpp"
+
+namespace bulkshift::cli {
+
+namespace {
+std::string fmt(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+}  // namespace
+
+void printDiagnostics(const core::Diagnostics& diag) {
+  std::istringstream lines(diag.str());
+  std::string line;
+  while (std::getline(lines, line)) std::fprintf(stderr, "bulkshift: %s\n", line.c_str());
+  std::fflush(stderr);
+}
+
+void printError(std::string_view message) {
+  std::fprintf(stderr, "bulkshift: error: %.*s\n", static_cast<int>(message.size()), message.data());
+  std::fflush(stderr);
+}
+
+double checkNumber(std::string_view option, double value, const NumberRule& rule) {
+  std::string what;
+  bool ok = std::isfinite(value);
+  switch (rule.kind) {
+    case NumberRule::Kind::Positive:
+      what = "a number > 0";
+      ok = ok && value > 0.0;
+      break;
+    case NumberRule::Kind::NonNegative:
+      what = "a number >= 0";
+      ok = ok && value >= 0.0;
+      break;
+    case NumberRule::Kind::OpenInterval:
+      what = "a number in (" + fmt(rule.lo) + ", " + fmt(rule.hi) + ")";
+      ok = ok && value > rule.lo && value < rule.hi;
+      break;
+    case NumberRule::Kind::HalfOpenInterval:
+      what = "a number in (" + fmt(rule.lo) + ", " + fmt(rule.hi) + "]";
+      ok = ok && value > rule.lo && value <= rule.hi;
+      break;
+  }
+  if (!ok) throw UsageError("--" + std::string(option) + ": expected " + what + ", got " + fmt(value));
+  return value;
+}
+
+int checkInteger(std::string_view option, int value, int lo) {
+  if (value < lo)
+    throw UsageError("--" + std::string(option) + ": expected an integer >= " + std::to_string(lo) + ", got " +
+                     std::to_string(value));
+  return value;
+}
+
+std::vector<double> parseNumberList(std::string_view option, const std::vector<std::string>& items) {
+  std::vector<double> out;
+  for (const auto& item : items) {
+    std::string_view rest = item;
+    for (;;) {
+      const auto comma = rest.find(',');
+      const std::string_view token = rest.substr(0, comma);
+      double v = 0.0;
+      const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
+      if (token.empty() || ec != std::errc() || end != token.data() + token.size() || !std::isfinite(v) || !(v > 0.0))
+        throw UsageError("--" + std::string(option) + ": expected numbers > 0 separated by commas, got \"" + item + "\"");
+      out.push_back(v);
+      if (comma == std::string_view::npos) break;
+      rest = rest.substr(comma + 1);
+    }
+  }
+  return out;
+}
+
+void checkOutputFile(std::string_view option, const std::string& path) {
+  namespace fs = std::filesystem;
+  if (path.empty()) throw UsageError("--" + std::string(option) + ": expected a file name, got \"\"");
+  std::error_code ec;
+  const fs::path p(path);
+  if (fs::is_directory(p, ec))
+    throw UsageError("--" + std::string(option) + ": expected a file name, got the folder \"" + path + "\"");
+  const fs::path dir = p.parent_path();
+  if (!dir.empty() && !fs::is_directory(dir, ec))
+    throw UsageError("--" + std::string(option) + ": cannot write \"" + path + "\": the folder \"" + dir.string() +
+                     "\" does not exist");
+}
+
+void writeJsonFile(const std::string& path, const nlohmann::json& doc) {
+  core::writeFileAtomic(path, doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+}
+
+}  // namespace bulkshift::cli

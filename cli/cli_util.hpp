@@ -1,0 +1,50 @@
+#pragma once
+/// \file cli_util.hpp
+/// Small helpers shared by the commands of the `bulkshift` executable: usage errors,
+/// printing diagnostics, range checks of option values, writing --json files.
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bulkshift/core/diagnostics.hpp"
+
+namespace bulkshift::cli {
+
+/// Exit codes (docs/input-format.md).
+constexpr int kExitOk = 0;         ///< done
+constexpr int kExitRunFailed = 1;  ///< the run failed (core::RunError or another failure)
+constexpr int kExitUsage = 2;      ///< bad input or usage (core::InputError, option errors)
+constexpr int kExitCancelled = 130;///< cancelled by SIGINT/SIGTERM (128 + SIGINT)
+
+/// A bad command line; main prints "bulkshift: error: <what>" and exits with kExitUsage.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Prints every diagnostic on stderr, one per line, as "bulkshift: error: <path>: <message>".
+void printDiagnostics(const core::Diagnostics& diag);
+/// Prints "bulkshift: error: <message>" on stderr.
+void printError(std::string_view message);
+
+/// An option value that must lie in a range; throws UsageError
+/// "--name: expected a number > 0, got -1".
+struct NumberRule {
+  enum class Kind { Positive, NonNegative, OpenInterval, HalfOpenInterval };  // (lo, hi), (lo, hi]
+  Kind kind = Kind::Positive;
+  double lo = 0.0, hi = 0.0;
+};
+double checkNumber(std::string_view option, double value, const NumberRule& rule);
+int checkInteger(std::string_view option, int value, int lo);
+/// Parses "V[,V...]" lists (repeatable option) of numbers > 0.
+std::vector<double> parseNumberList(std::string_view option, const std::vector<std::string>& items);
+
+/// Fails early (UsageError) if `path` cannot be written: its folder must exist.
+void checkOutputFile(std::string_view option, const std::string& path);
+/// Writes the document, pretty-printed, atomically (core::writeFileAtomic).
+void writeJsonFile(const std::string& path, const nlohmann::json& doc);
+
+}  // namespace bulkshift::cli

@@ -1,0 +1,84 @@
+// bulkshift pour: pour and settle a case (assess::runPour), with a progress line and
+// Ctrl-C cancellation.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "bulkshift/assess/case_io.hpp"
+#include "bulkshift/assess/services.hpp"
+#include "bulkshift/core/diagnostics.hpp"
+#include "cli_util.hpp"
+#include "commands.hpp"
+#include "signals.hpp"
+#include "terminal_progress.hpp"
+
+namespace bulkshift::cli {
+
+void definePour(CommandOptions& opts) {
+  opts.visible.add_options()
+      ("out", po::value<std::string>()->value_name("DIR")->required(), "output folder (created if missing)")
+      ("set", po::value<std::vector<std::string>>()->value_name("POINTER=VALUE")->composing(),
+       "edit the case before it is read, e.g. --set /material/friction=0.3 (repeatable)")
+      ("threads", po::value<int>()->value_name("N"), "threads (overrides /solver/threads)")
+      ("json", po::value<std::string>()->value_name("FILE"), "also write the summary as JSON");
+  opts.hidden.add_options()("case", po::value<std::string>(), "case file");
+  opts.positional.add("case", 1);
+}
+
+int runPour(const po::variables_map& vm) {
+  if (!vm.count("case")) throw UsageError("missing the case file (CASE.json)");
+  const std::string casePath = vm["case"].as<std::string>();
+  const std::string outDir = vm["out"].as<std::string>();
+  if (outDir.empty()) throw UsageError("--out: expected a folder name, got \"\"");
+  std::vector<std::string> sets;
+  if (vm.count("set")) sets = vm["set"].as<std::vector<std::string>>();
+  std::string jsonPath;
+  if (vm.count("json")) {
+    jsonPath = vm["json"].as<std::string>();
+    checkOutputFile("json", jsonPath);
+  }
+
+  assess::CaseSpec c = assess::loadCase(casePath, sets);
+  if (vm.count("threads")) {
+    const int threads = checkInteger("threads", vm["threads"].as<int>(), 1);
+    c.world.solver.threads = threads;
+    if (c.document.is_object()) c.document["solver"]["threads"] = threads;
+  }
+
+  assess::CancelToken cancel;
+  assess::PourResult r;
+  {
+    const SignalCancel signals(cancel);
+    TerminalProgress progress;
+    try {
+      r = assess::runPour(c, outDir, progress, cancel);
+    } catch (const assess::Cancelled&) {
+      progress.finish();
+      std::fprintf(stderr, "bulkshift: cancelled; what finished is kept in %s\n", outDir.c_str());
+      return kExitCancelled;
+    } catch (const core::RunError&) {
+      // A run stopped by the token may surface as a RunError from the core: still a cancel.
+      if (!cancel.cancelled()) throw;
+      progress.finish();
+      std::fprintf(stderr, "bulkshift: cancelled; what finished is kept in %s\n", outDir.c_str());
+      return kExitCancelled;
+    }
+  }
+
+  const auto& p = r.packing;
+  std::printf("particles              %zu\n", p.particles);
+  std::printf("removed_by_strike_off  %g\n", p.removedByStrikeOff);
+  std::printf("bed_height_m           %.6g\n", p.bedHeight);
+  std::printf("packing_fraction       %.6g\n", p.packingFraction);
+  std::printf("centre_of_mass_m       %.6g %.6g\n", p.centreOfMass.x(), p.centreOfMass.y());
+  std::printf("mass_kg                %.6g\n", p.mass);
+  std::printf("settle_time_s          %.6g\n", p.settleTime);
+  std::printf("steps                  %llu\n", static_cast<unsigned long long>(p.steps));
+  std::printf("checkpoint             %s\n", r.checkpoint.c_str());
+  std::printf("summary                %s\n", r.summary.c_str());
+  std::fflush(stdout);
+  if (!jsonPath.empty()) writeJsonFile(jsonPath, r.toJson());
+  return kExitOk;
+}
+
+}  // namespace bulkshift::cli

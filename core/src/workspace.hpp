@@ -1,0 +1,50 @@
+#pragma once
+// Workspace: per-runner scratch (never serialized). Sized at a rebuild, reused between.
+#include <cstdint>
+#include <vector>
+
+#include "bulkshift/core/step.hpp"
+
+namespace bulkshift::core {
+
+struct Workspace {
+  int threads = 1;
+  // Verlet reference (positions and container pose at the last build).
+  bool valid = false;
+  std::vector<double> refX, refY;
+  ContainerPose refPose;
+  // End-of-step velocity predictions for the dashpots (v_half + dt/2 a_old).
+  std::vector<double> vpx, vpy, wp;
+  // Cell grid.
+  double cellSize = 0, gx0 = 0, gy0 = 0;
+  int nx = 0, ny = 0;
+  std::vector<std::uint32_t> cellStart, cellItems, cellOf;
+  // CSR offsets of the pair and wall-pair tables by particle (size N+1).
+  std::vector<std::uint32_t> pairStart, wallStart;
+  // Gather lists (threads > 1): for each particle the pair indices (<<1 | side) in pair order.
+  std::vector<std::uint32_t> adjStart, adj;
+  // Per-pair results.
+  std::vector<double> pfx, pfy, ptqi, ptqj;
+  std::vector<std::uint8_t> touch;
+  // Per-wall-pair results (force on the particle, contact point in the world).
+  std::vector<double> wfx, wfy, wtq, wcx, wcy;
+  std::vector<std::uint8_t> wtouch;
+  std::vector<double> wovr;
+  // Segments in the world frame at the current pose.
+  std::vector<Vec2> segA, segB;
+  // Fixed-size chunk partial sums (thread-count independent reductions).
+  std::vector<double> chunkA, chunkB, chunkC;
+  std::vector<std::uint16_t> coordination;
+  WallLoads loads;
+  double elastic = 0.0;        ///< J, stored in the contacts after the last force pass
+  double maxOverlapRatio = 0.0;
+  std::uint32_t maxOverlapI = 0, maxOverlapJ = 0;
+  std::uint32_t contacts = 0, wallContacts = 0;
+  double maxSpeed2 = 0.0;
+  std::uint32_t escaped = 0, firstEscaped = 0;
+  std::uint64_t rebuilds = 0, sorts = 0;
+  // Scratch for the rebuild.
+  std::vector<std::uint32_t> tmpI, tmpJ;
+};
+
+}  // namespace bulkshift::core

@@ -1,0 +1,164 @@
+// State, checkpoint format and the neighbour list: contacts found through the Verlet list
+// and the spatial sort are exactly those a brute-force search finds.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "bulkshift/core/checkpoint.hpp"
+#include "bulkshift/core/packing.hpp"
+#include "bulkshift/core/step.hpp"
+
+using namespace bulkshift::core;
+
+namespace {
+WorldSpec smallWorld() {
+  WorldSpec w = defaultWorldSpec();
+  w.container = makeBox(0.06, 0.08, true);
+  w.container.wallMaterial = 1;
+  w.particles.size.dMin = 2.5e-3;
+  w.particles.size.dMax = 3.5e-3;
+  w.materials[0].rollingFriction = 0.2;
+  w.materials[1].rollingFriction = 0.2;
+  w.solver.sortInterval = 37;
+  return w;
+}
+
+State pouredState(const Model& m, Workspace& ws) {
+  State s;
+  PackingSpec p;
+  p.fillHeight = 0.03;
+  p.seed = 5;
+  p.maxTime = 5.0;
+  pourAndSettle(m, p, s, ws);
+  return s;
+}
+}  // namespace
+
+TEST(Checkpoint, RoundTripIsBitExact) {
+  auto m = compile(smallWorld());
+  auto ws = makeWorkspace(*m);
+  State s = pouredState(*m, *ws);
+  const State back = deserialize(serialize(s));
+  EXPECT_EQ(back.hash(), s.hash());
+  EXPECT_EQ(back.size(), s.size());
+}
+
+TEST(Checkpoint, TruncatedOrAlteredFilesAreRejected) {
+  auto m = compile(smallWorld());
+  auto ws = makeWorkspace(*m);
+  State s = pouredState(*m, *ws);
+  const std::string bytes = serialize(s);
+  for (std::size_t cut : {std::size_t{0}, std::size_t{10}, bytes.size() / 2, bytes.size() - 1})
+    EXPECT_THROW(deserialize(bytes.substr(0, cut)), InputError) << cut;
+  std::string flipped = bytes;
+  flipped[bytes.size() / 3] ^= 0x40;
+  EXPECT_THROW(deserialize(flipped), InputError);
+  try {
+    deserialize(bytes.substr(0, bytes.size() / 2), "run/checkpoint.bin");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run/checkpoint.bin"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos);
+  }
+}
+
+TEST(Checkpoint, WriteIsAtomic) {
+  const auto dir = std::filesystem::temp_directory_path() / "bulkshift_ckpt_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "c.bin").string();
+  State s;
+  s.addParticle(1e-3, 1e-5, 1e-12, 0, 0.0, 0.0);
+  writeCheckpoint(s, path);
+  EXPECT_EQ(readCheckpoint(path).hash(), s.hash());
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "temporary file left behind";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Neighbours, VerletListFindsEveryContact) {
+  auto m = compile(smallWorld());
+  auto ws = makeWorkspace(*m);
+  State s = pouredState(*m, *ws);
+  // Shake it: random velocities so contacts open and close across rebuilds and sorts.
+  Rng r(11);
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    s.vx[k] = 0.05 * (r.uniform() - 0.5);
+    s.vy[k] = 0.05 * (r.uniform() - 0.5);
+  }
+  StepInputs in;
+  StepEvents ev;
+  for (int k = 0; k < 400; ++k) {
+    step(*m, s, *ws, in, nullptr, &ev);
+    std::uint32_t brute = 0;
+    for (std::size_t a = 0; a < s.size(); ++a)
+      for (std::size_t b = a + 1; b < s.size(); ++b) {
+        const double dx = s.x[a] - s.x[b], dy = s.y[a] - s.y[b], rs = s.radius[a] + s.radius[b];
+        brute += dx * dx + dy * dy < rs * rs;
+      }
+    ASSERT_EQ(ev.contacts, brute) << "step " << k;
+  }
+}
+
+TEST(State, RemoveParticlesKeepsHistoryOfTheRest) {
+  auto m = compile(smallWorld());
+  auto ws = makeWorkspace(*m);
+  State s = pouredState(*m, *ws);
+  const std::size_t n = s.size();
+  std::vector<char> rm(n, 0);
+  rm[0] = rm[n / 2] = 1;
+  const std::uint32_t keptId = s.id[1];
+  s.removeParticles(rm);
+  EXPECT_EQ(s.size(), n - 2);
+  EXPECT_EQ(s.id[0], keptId);
+  for (std::size_t p = 0; p < s.pairs.size(); ++p) {
+    ASSERT_LT(s.pairs.i[p], s.pairs.j[p]);
+    ASSERT_LT(s.pairs.j[p], s.size());
+  }
+}
+
+TEST(Compile, BadSpecsAreInputErrorsNamingTheField) {
+  WorldSpec w = smallWorld();
+  w.materials[0].density = -1.0;
+  w.solver.threads = 0;
+  try {
+    compile(w);
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("/materials/0/density"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("/solver/threads"), std::string::npos) << msg;
+  }
+}
+
+TEST(Compile, UnsafeUserTimeStepIsWarned) {
+  WorldSpec w = smallWorld();
+  w.solver.timeStep = 1e-3;
+  Diagnostics warn;
+  auto m = compile(w, &warn);
+  EXPECT_TRUE(m->timeStep.unsafe);
+  ASSERT_FALSE(warn.items.empty());
+  EXPECT_EQ(warn.items[0].path, "/solver/time_step");
+}
+
+TEST(Step, BlowUpNamesTheStepAndParticle) {
+  WorldSpec w = smallWorld();
+  w.solver.timeStep = 2e-3;  // far above t_c/20 for E = 1e7 Pa
+  auto m = compile(w);
+  auto ws = makeWorkspace(*m);
+  State s;
+  const MassProps mp = m->massOf(1.5e-3, 0);
+  s.addParticle(1.5e-3, mp.mass, mp.inertia, 0, 0.01, 0.0015);
+  s.addParticle(1.5e-3, mp.mass, mp.inertia, 0, 0.0125, 0.0015);
+  s.vx[0] = 2.0;
+  StepInputs in;
+  try {
+    for (int k = 0; k < 1000; ++k) step(*m, s, *ws, in);
+    FAIL() << "no blow-up detected";
+  } catch (const RunError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("step"), std::string::npos);
+    EXPECT_NE(msg.find("particle id"), std::string::npos) << msg;
+  }
+}
