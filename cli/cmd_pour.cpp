@@ -1,6 +1,7 @@
 // bulkshift pour: pour and settle a case (assess::runPour), with a progress line and
 // Ctrl-C cancellation.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,11 @@ int runPour(const po::variables_map& vm) {
   const std::string casePath = vm["case"].as<std::string>();
   const std::string outDir = vm["out"].as<std::string>();
   if (outDir.empty()) throw UsageError("--out: expected a folder name, got \"\"");
+  {
+    std::error_code ec;
+    if (std::filesystem::exists(outDir, ec) && !std::filesystem::is_directory(outDir, ec))
+      throw UsageError("--out: expected a folder, got the file \"" + outDir + "\"");
+  }
   std::vector<std::string> sets;
   if (vm.count("set")) sets = vm["set"].as<std::vector<std::string>>();
   std::string jsonPath;
@@ -53,12 +59,6 @@ int runPour(const po::variables_map& vm) {
     try {
       r = assess::runPour(c, outDir, progress, cancel);
     } catch (const assess::Cancelled&) {
-      progress.finish();
-      std::fprintf(stderr, "bulkshift: cancelled; what finished is kept in %s\n", outDir.c_str());
-      return kExitCancelled;
-    } catch (const core::RunError&) {
-      // A run stopped by the token may surface as a RunError from the core: still a cancel.
-      if (!cancel.cancelled()) throw;
       progress.finish();
       std::fprintf(stderr, "bulkshift: cancelled; what finished is kept in %s\n", outDir.c_str());
       return kExitCancelled;

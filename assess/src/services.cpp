@@ -90,6 +90,7 @@ PourResult runPour(const CaseSpec& c, const std::string& outDir, ProgressSink& p
     pvd.add(s.time, "frames/" + name);
   };
   PackingResult res;
+  try {
   res = pourAndSettle(*model, c.packing, s, *ws, {}, [&](double f, const char* stage) {
     progress.progress(f, stage);
     if (s.time >= nextRow) {
@@ -104,6 +105,14 @@ PourResult runPour(const CaseSpec& c, const std::string& outDir, ProgressSink& p
     }
     return !cancel.cancelled();
   });
+  } catch (const RunError&) {
+    if (!cancel.cancelled()) throw;
+    // Cancelled: the frames and CSV rows written so far stay; the partial state is kept
+    // as checkpoint.partial.bin (not a settled packing, so not under the usual name).
+    writeFrame();
+    writeCheckpoint(s, (fs::path(outDir) / "checkpoint.partial.bin").string());
+    throw Cancelled{};
+  }
   writeFrame();
   PourResult out;
   out.packing = res;

@@ -66,7 +66,7 @@ std::vector<double> surfaceProfile(const Model& m, const State& s, int bins) {
 }
 
 bool settle(const Model& m, State& s, Workspace& ws, const StepInputs& in, double keThreshold, double maxTime,
-            const ProgressFn& progress) {
+            const ProgressFn& progress, double minTime) {
   const double mMean = s.size() ? totalMass(s) / static_cast<double>(s.size()) : 0.0;
   const double scale = mMean * in.gravity.norm() * m.dMean;
   const double t0 = s.time;
@@ -74,7 +74,7 @@ bool settle(const Model& m, State& s, Workspace& ws, const StepInputs& in, doubl
   for (std::uint64_t k = 0;; ++k) {
     step(m, s, ws, in);
     if (k % every == 0) {
-      if (meanKe(s) < keThreshold * scale) return true;
+      if (s.time - t0 >= minTime && meanKe(s) < keThreshold * scale) return true;
       if (s.time - t0 > maxTime) return false;
       if (progress && !progress(std::min(1.0, (s.time - t0) / maxTime), "settle")) return false;
     }
@@ -147,6 +147,7 @@ PackingResult pourAndSettle(const Model& m, const PackingSpec& spec, State& s, W
   };
   std::size_t placed = 0;
   double y = y0 + 0.5 * dmax + 1e-3 * dmax;
+  double yTop = y;
   for (int row = 0; placed < target; ++row, y += rowH) {
     if (row > 1000000) break;
     double a, b;
@@ -169,6 +170,7 @@ PackingResult pourAndSettle(const Model& m, const PackingSpec& spec, State& s, W
       const MassProps mp = massProps(ps.inertia, 0.5 * dd, rho, m.discThickness);
       const Vec2 w = pose.toWorld(q, pv);
       s.addParticle(0.5 * dd, mp.mass, mp.inertia, mat, w.x(), w.y());
+      yTop = q.y();
       ++placed;
     }
   }
@@ -189,8 +191,12 @@ PackingResult pourAndSettle(const Model& m, const PackingSpec& spec, State& s, W
     return RunError("cancelled");
   };
   // 1) poured and settled with the drag on, 2) struck off, 3) settled free.
+  // The lattice starts at rest: let the highest particle fall to the floor (free fall
+  // time from its height, with the drag's slowdown) before testing for rest.
+  const double fall = std::sqrt(2.0 * (yTop - y0) / std::max(in.gravity.norm(), 1e-9));
+  const double minTime = 2.0 * fall + (spec.dragTime > 0.0 ? 2.0 * spec.dragTime : 0.0);
   if (!settle(m, s, ws, in, spec.keThreshold, spec.maxTime,
-              [&](double f, const char*) { return report(0.6 * f, "pour"); })) {
+              [&](double f, const char*) { return report(0.6 * f, "pour"); }, minTime)) {
     if (s.time - t0 > spec.maxTime) throw RunError("the pour did not settle within " + std::to_string(spec.maxTime) + " s of simulated time");
     throw cancelled();
   }

@@ -41,9 +41,11 @@ using ProgressFn = std::function<bool(double fraction, const char* stage)>;
 PackingResult pourAndSettle(const Model& model, const PackingSpec& spec, State& state, Workspace& ws,
                             const ContainerPose& pose = {}, const ProgressFn& progress = {});
 
-/// Settles in place until the KE threshold is met (no drag), at most maxTime s.
+/// Steps until the mean kinetic energy per particle is below keThreshold * m g d (tested
+/// every 200 steps, never before minTime s have passed), at most maxTime s. Returns false
+/// when maxTime ran out or progress asked to stop.
 bool settle(const Model& model, State& state, Workspace& ws, const StepInputs& in, double keThreshold,
-            double maxTime, const ProgressFn& progress = {});
+            double maxTime, const ProgressFn& progress = {}, double minTime = 0.0);
 
 /// Free-surface height profile: `bins` columns across the interior (container frame),
 /// the top of the highest particle in each column, m (NaN for an empty column).

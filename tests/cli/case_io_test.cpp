@@ -1,0 +1,544 @@
+// Case and material files (assess/src/case_io.cpp): the mapping onto the core specs and
+// the exact error messages "<file>: <pointer>: expected <what>, got <value>".
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "bulkshift/assess/case_io.hpp"
+#include "bulkshift/core/container.hpp"
+#include "bulkshift/core/material.hpp"
+
+using bulkshift::assess::applySets;
+using bulkshift::assess::CaseSpec;
+using bulkshift::assess::loadCase;
+using bulkshift::assess::loadMaterialFile;
+using bulkshift::assess::parseCase;
+using bulkshift::assess::parseMaterial;
+using nlohmann::json;
+namespace core = bulkshift::core;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSource = BULKSHIFT_SOURCE_DIR;
+
+/// A minimal valid case.
+json minimalCase() {
+  return json::parse(R"({"container": {"type": "box", "width_m": 0.05, "height_m": 0.05}, "fill": {"height_m": 0.02}})");
+}
+
+/// The error lines of parsing `doc` as "case.json" ("" if it parses).
+std::vector<std::string> caseErrors(const json& doc) {
+  try {
+    parseCase(doc, "case.json", "");
+  } catch (const core::InputError& e) {
+    std::vector<std::string> lines;
+    for (const auto& d : e.diagnostics().items) lines.push_back(d.path + ": " + d.message);
+    return lines;
+  }
+  return {};
+}
+
+/// The single error line of a case with `patch` merged into the minimal case.
+std::string oneError(const json& patch) {
+  json doc = minimalCase();
+  doc.merge_patch(patch);
+  const auto lines = caseErrors(doc);
+  if (lines.size() != 1) {
+    std::string all;
+    for (const auto& l : lines) all += "\n  " + l;
+    return "expected 1 error, got " + std::to_string(lines.size()) + ":" + all;
+  }
+  return lines[0];
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    m_path = fs::temp_directory_path() / ("bulkshift_case_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                                         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(m_path);
+    fs::create_directories(m_path);
+  }
+  ~TempDir() { fs::remove_all(m_path); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = m_path / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  const fs::path& path() const { return m_path; }
+
+ private:
+  fs::path m_path;
+};
+
+std::string inputErrorText(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+}  // namespace
+
+// ---- shipped files ---------------------------------------------------------------------
+TEST(CaseIo, DefaultMaterialFileMatchesDefaultMaterial) {
+  const core::MaterialSpec m = loadMaterialFile(kSource + "/examples/materials/default.json");
+  const core::MaterialSpec d = core::defaultMaterial();
+  EXPECT_EQ(m.name, d.name);
+  EXPECT_EQ(m.density, d.density);
+  EXPECT_EQ(m.youngsModulus, d.youngsModulus);
+  EXPECT_EQ(m.poissonRatio, d.poissonRatio);
+  EXPECT_EQ(m.restitution, d.restitution);
+  EXPECT_EQ(m.restitutionSpeed, d.restitutionSpeed);
+  EXPECT_EQ(m.frictionStatic, d.frictionStatic);
+  EXPECT_EQ(m.frictionDynamic, d.frictionDynamic);
+  EXPECT_EQ(m.rollingFriction, d.rollingFriction);
+  EXPECT_EQ(m.rollingDamping, d.rollingDamping);
+  EXPECT_EQ(m.tangentialDamping, d.tangentialDamping);
+  EXPECT_FALSE(m.kn || m.gammaN || m.gammaS || m.kt);
+}
+
+TEST(CaseIo, SteelWallMaterial) {
+  const core::MaterialSpec m = loadMaterialFile(kSource + "/examples/materials/steel-wall.json");
+  EXPECT_EQ(m.youngsModulus, 2e11);
+  EXPECT_EQ(m.poissonRatio, 0.3);
+  EXPECT_GT(m.density, 7000.0);
+  EXPECT_LE(m.frictionDynamic, m.frictionStatic);
+}
+
+TEST(CaseIo, DefaultPourExample) {
+  const CaseSpec c = loadCase(kSource + "/examples/default-pour.json");
+  ASSERT_EQ(c.world.materials.size(), 2u);
+  EXPECT_EQ(c.world.container.wallMaterial, 1);
+  EXPECT_EQ(c.world.particles.material, 0);
+  EXPECT_EQ(c.world.materials[0].name, "default");
+  EXPECT_EQ(c.world.materials[1].name, "default");  // the wall is the particle material
+  EXPECT_EQ(c.world.particles.inertia, core::Inertia::Sphere);
+  EXPECT_EQ(c.world.particles.size.distribution, core::SizeDistribution::Uniform);
+  EXPECT_DOUBLE_EQ(c.world.particles.size.dMin, 2.7e-3);
+  EXPECT_DOUBLE_EQ(c.world.particles.size.dMax, 3.3e-3);
+  EXPECT_EQ(c.world.contact.normal, core::NormalLaw::Hertz);
+  EXPECT_EQ(c.world.contact.tangential, core::TangentialLaw::Mindlin);
+  EXPECT_EQ(c.world.contact.rolling, core::RollingLaw::Epsd);
+  // Box 0.34 x 0.30, filled to height/width 0.36.
+  const auto& pts = c.world.container.walls.at(0).points;
+  double xMax = 0, yMax = 0;
+  for (const auto& p : pts) {
+    xMax = std::max(xMax, p.x());
+    yMax = std::max(yMax, p.y());
+  }
+  EXPECT_DOUBLE_EQ(xMax, 0.34);
+  EXPECT_DOUBLE_EQ(yMax, 0.30);
+  EXPECT_NEAR(c.packing.fillHeight / 0.34, 0.36, 1e-12);
+  EXPECT_EQ(c.packing.fillMass, 0.0);
+  EXPECT_EQ(c.source, kSource + "/examples/default-pour.json");
+  EXPECT_TRUE(c.document.is_object());
+}
+
+// ---- mapping ---------------------------------------------------------------------------
+TEST(CaseIo, MinimalCaseTakesTheDefaults) {
+  const CaseSpec c = parseCase(minimalCase(), "case.json", "");
+  const core::WorldSpec d = core::defaultWorldSpec();
+  EXPECT_EQ(c.world.materials.size(), 2u);
+  EXPECT_EQ(c.world.materials[0].density, core::defaultMaterial().density);
+  EXPECT_EQ(c.world.gravity, d.gravity);
+  EXPECT_EQ(c.world.solver.timeStep, d.solver.timeStep);
+  EXPECT_EQ(c.packing.seed, core::PackingSpec{}.seed);
+  EXPECT_EQ(c.output.frames, bulkshift::assess::OutputSpec{}.frames);
+  EXPECT_DOUBLE_EQ(c.packing.fillHeight, 0.02);
+}
+
+TEST(CaseIo, NoContainerIsTheDefaultHold) {
+  json doc = json::parse(R"({"fill": {"height_m": 0.1}})");
+  const CaseSpec c = parseCase(doc, "case.json", "");
+  EXPECT_EQ(c.world.container.walls.size(), core::defaultWorldSpec().container.walls.size());
+  EXPECT_EQ(caseErrors(json::parse(R"({"fill": {"height_m": 0.5}})")),
+            std::vector<std::string>{"case.json: /fill/height_m: expected a number <= the container height 0.3, got 0.5"});
+  EXPECT_EQ(caseErrors(json::parse(R"({"container": null, "fill": {"height_m": 0.1}})")),
+            std::vector<std::string>{"case.json: /container: expected a container object, got null"});
+}
+
+TEST(CaseIo, EveryField) {
+  const json doc = json::parse(R"({
+    "schema": "bulkshift.case/1",
+    "description": "all fields",
+    "material": {"name": "sand", "density_kg_m3": 2650, "youngs_modulus_pa": 5e7, "poisson_ratio": 0.25,
+                 "restitution": 0.6, "restitution_speed_m_s": 0.5, "friction_static": 0.6, "friction_dynamic": 0.4,
+                 "rolling_friction": 0.1, "rolling_damping": 0.2, "tangential_damping": 0.5,
+                 "kn": 1e6, "gamma_n": 2.0, "gamma_s": 3.0, "kt": 4e5},
+    "wall_material": {"name": "steel", "friction": 0.3},
+    "contact": {"normal": "seed", "tangential": "viscous", "rolling": "none"},
+    "particles": {"inertia": "disc", "disc_thickness_m": 0.01,
+                  "size": {"distribution": "discrete", "diameters_m": [0.002, 0.004], "fractions": [0.25, 0.75]}},
+    "container": {"type": "polygon", "pivot_m": [0.1, 0.0],
+                  "walls": [{"name": "hold", "points_m": [[0, 0.2], [0, 0], [0.2, 0], [0.2, 0.2]]},
+                            {"name": "block", "points_m": [[0.05, 0.05], [0.06, 0.05], [0.06, 0.06]], "closed": true}],
+                  "interior_m": [[0, 0], [0.2, 0], [0.2, 0.2], [0, 0.2]]},
+    "gravity_m_s2": [1.0, -9.0],
+    "solver": {"time_step_s": 1e-6, "impact_speed_m_s": 2.0, "contact_time_fraction": 40, "rayleigh_fraction": 0.1,
+               "skin_m": 0.0004, "threads": 2, "sort_interval": 500, "overlap_warning": 0.02},
+    "fill": {"mass_kg": 0.5, "seed": 18446744073709551615, "pour_gap": 0.1, "drop_height_m": 0.01, "strike_off": false,
+             "ke_threshold": 1e-5, "drag_time_s": 0.02, "max_time_s": 5, "free_time_s": 0.1},
+    "output": {"frames": 3, "csv_interval_s": 0.005}
+  })");
+  const CaseSpec c = parseCase(doc, "case.json", "");
+  const auto& m = c.world.materials[0];
+  EXPECT_EQ(m.name, "sand");
+  EXPECT_EQ(m.density, 2650);
+  EXPECT_EQ(m.youngsModulus, 5e7);
+  EXPECT_EQ(m.poissonRatio, 0.25);
+  EXPECT_EQ(m.restitution, 0.6);
+  EXPECT_EQ(m.restitutionSpeed, 0.5);
+  EXPECT_EQ(m.frictionStatic, 0.6);
+  EXPECT_EQ(m.frictionDynamic, 0.4);
+  EXPECT_EQ(m.rollingFriction, 0.1);
+  EXPECT_EQ(m.rollingDamping, 0.2);
+  EXPECT_EQ(m.tangentialDamping, 0.5);
+  EXPECT_EQ(m.kn.value_or(0), 1e6);
+  EXPECT_EQ(m.gammaN.value_or(0), 2.0);
+  EXPECT_EQ(m.gammaS.value_or(0), 3.0);
+  EXPECT_EQ(m.kt.value_or(0), 4e5);
+  const auto& w = c.world.materials[1];
+  EXPECT_EQ(w.name, "steel");
+  EXPECT_EQ(w.frictionStatic, 0.3);
+  EXPECT_EQ(w.frictionDynamic, 0.3);
+  EXPECT_EQ(w.density, core::defaultMaterial().density);  // missing fields: the defaults
+  EXPECT_EQ(c.world.contact.normal, core::NormalLaw::Seed);
+  EXPECT_EQ(c.world.contact.tangential, core::TangentialLaw::ViscousCoulomb);
+  EXPECT_EQ(c.world.contact.rolling, core::RollingLaw::None);
+  EXPECT_EQ(c.world.particles.inertia, core::Inertia::Disc);
+  EXPECT_EQ(c.world.particles.discThickness, 0.01);
+  EXPECT_EQ(c.world.particles.size.distribution, core::SizeDistribution::Discrete);
+  EXPECT_EQ(c.world.particles.size.diameters, (std::vector<double>{0.002, 0.004}));
+  EXPECT_EQ(c.world.particles.size.fractions, (std::vector<double>{0.25, 0.75}));
+  ASSERT_EQ(c.world.container.walls.size(), 2u);
+  EXPECT_EQ(c.world.container.walls[0].name, "hold");
+  EXPECT_FALSE(c.world.container.walls[0].closed);
+  EXPECT_TRUE(c.world.container.walls[1].closed);
+  EXPECT_EQ(c.world.container.pivot, core::Vec2(0.1, 0.0));
+  EXPECT_EQ(c.world.container.interior.size(), 4u);
+  EXPECT_EQ(c.world.container.wallMaterial, 1);
+  EXPECT_EQ(c.world.gravity, core::Vec2(1.0, -9.0));
+  EXPECT_EQ(c.world.solver.timeStep, 1e-6);
+  EXPECT_EQ(c.world.solver.impactSpeed, 2.0);
+  EXPECT_EQ(c.world.solver.contactTimeFraction, 40);
+  EXPECT_EQ(c.world.solver.rayleighFraction, 0.1);
+  EXPECT_EQ(c.world.solver.skin, 0.0004);
+  EXPECT_EQ(c.world.solver.threads, 2);
+  EXPECT_EQ(c.world.solver.sortInterval, 500);
+  EXPECT_EQ(c.world.solver.overlapWarning, 0.02);
+  EXPECT_EQ(c.packing.fillMass, 0.5);
+  EXPECT_EQ(c.packing.fillHeight, 0.0);
+  EXPECT_EQ(c.packing.seed, 18446744073709551615ull);
+  EXPECT_EQ(c.packing.pourGap, 0.1);
+  EXPECT_EQ(c.packing.dropHeight, 0.01);
+  EXPECT_FALSE(c.packing.strikeOff);
+  EXPECT_EQ(c.packing.keThreshold, 1e-5);
+  EXPECT_EQ(c.packing.dragTime, 0.02);
+  EXPECT_EQ(c.packing.maxTime, 5);
+  EXPECT_EQ(c.packing.freeTime, 0.1);
+  EXPECT_EQ(c.output.frames, 3);
+  EXPECT_EQ(c.output.csvInterval, 0.005);
+}
+
+TEST(CaseIo, TiltingBoxAndTruncatedNormal) {
+  const json doc = json::parse(R"({
+    "container": {"type": "tilting_box", "length_m": 0.2, "height_m": 0.1, "grating_pitch_m": 0.02,
+                  "bar_height_m": 0.003, "bar_width_m": 0.005},
+    "particles": {"size": {"distribution": "truncated_normal", "mean_m": 0.003, "sd_m": 0.0002,
+                           "d_min_m": 0.0025, "d_max_m": 0.0035}},
+    "fill": {"height_m": 0.05}})");
+  const CaseSpec c = parseCase(doc, "case.json", "");
+  EXPECT_GT(c.world.container.walls.size(), 2u);  // box + grating bars
+  const auto& s = c.world.particles.size;
+  EXPECT_EQ(s.distribution, core::SizeDistribution::TruncatedNormal);
+  EXPECT_EQ(s.mean, 0.003);
+  EXPECT_EQ(s.sd, 0.0002);
+  EXPECT_EQ(s.dMin, 0.0025);
+  EXPECT_EQ(s.dMax, 0.0035);
+}
+
+TEST(CaseIo, FrictionStaticAloneSetsBoth) {
+  json doc = minimalCase();
+  doc["material"] = {{"friction_static", 0.3}};
+  EXPECT_EQ(parseCase(doc, "case.json", "").world.materials[0].frictionDynamic, 0.3);
+}
+
+TEST(CaseIo, NullYoungsModulusMeansNone) {
+  json doc = minimalCase();
+  doc["material"] = {{"youngs_modulus_pa", nullptr}, {"kn", 1e5}};
+  EXPECT_EQ(parseCase(doc, "case.json", "").world.materials[0].youngsModulus, 0.0);
+}
+
+// ---- value errors: the exact messages --------------------------------------------------
+TEST(CaseIoErrors, BriefExample) {
+  EXPECT_EQ(oneError({{"material", {{"friction", -0.2}}}}),
+            "case.json: /material/friction: expected a number >= 0, got -0.2");
+  json doc = minimalCase();
+  doc["material"] = {{"friction", -0.2}};
+  EXPECT_EQ(inputErrorText([&] { parseCase(doc, "case.json", ""); }),
+            "error: case.json: /material/friction: expected a number >= 0, got -0.2");
+}
+
+TEST(CaseIoErrors, MaterialRanges) {
+  EXPECT_EQ(oneError({{"material", {{"density_kg_m3", 0}}}}), "case.json: /material/density_kg_m3: expected a number > 0, got 0");
+  EXPECT_EQ(oneError({{"material", {{"density_kg_m3", "heavy"}}}}),
+            "case.json: /material/density_kg_m3: expected a number > 0, got \"heavy\"");
+  EXPECT_EQ(oneError({{"material", {{"youngs_modulus_pa", -1e7}}}}),
+            "case.json: /material/youngs_modulus_pa: expected a number > 0, got -10000000.0");
+  EXPECT_EQ(oneError({{"material", {{"poisson_ratio", 0.5}}}}),
+            "case.json: /material/poisson_ratio: expected a number in (-1, 0.5), got 0.5");
+  EXPECT_EQ(oneError({{"material", {{"restitution", 0}}}}),
+            "case.json: /material/restitution: expected a number in (0, 1], got 0");
+  EXPECT_EQ(oneError({{"material", {{"restitution", 1.01}}}}),
+            "case.json: /material/restitution: expected a number in (0, 1], got 1.01");
+  EXPECT_EQ(oneError({{"material", {{"name", ""}}}}), "case.json: /material/name: expected a non-empty string, got \"\"");
+  EXPECT_EQ(oneError({{"material", {{"kn", true}}}}), "case.json: /material/kn: expected a number > 0, got true");
+  EXPECT_EQ(oneError({{"material", 3}}), "case.json: /material: expected a material object or a material file name, got 3");
+}
+
+TEST(CaseIoErrors, Friction) {
+  EXPECT_EQ(oneError({{"material", {{"friction_static", 0.3}, {"friction_dynamic", 0.4}}}}),
+            "case.json: /material/friction_dynamic: expected a number <= friction_static (0.3), got 0.4");
+  EXPECT_EQ(oneError({{"material", {{"friction", 0.3}, {"friction_static", 0.4}}}}),
+            "case.json: /material/friction_static: expected nothing (friction is given, which sets both), got 0.4");
+}
+
+TEST(CaseIoErrors, UnknownKeys) {
+  EXPECT_EQ(oneError({{"material", {{"frictoin", 0.3}}}}), "case.json: /material/frictoin: unknown key (did you mean \"friction\"?)");
+  EXPECT_EQ(oneError({{"material", {{"density", 1000}}}}),
+            "case.json: /material/density: unknown key (did you mean \"density_kg_m3\"?)");
+  EXPECT_EQ(oneError({{"output", {{"zzz", 1}}}}), "case.json: /output/zzz: unknown key (known keys: frames, csv_interval_s)");
+  EXPECT_EQ(oneError({{"a/b", 1}}).substr(0, 30), "case.json: /a~1b: unknown key ");
+}
+
+TEST(CaseIoErrors, CollectsAllErrors) {
+  json doc = minimalCase();
+  doc["material"] = {{"friction", -0.2}, {"density_kg_m3", -1}};
+  doc["solver"] = {{"threads", 0}};
+  doc["gravity_m_s2"] = {0, 0};
+  const auto lines = caseErrors(doc);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0], "case.json: /material/density_kg_m3: expected a number > 0, got -1");
+  EXPECT_EQ(lines[1], "case.json: /material/friction: expected a number >= 0, got -0.2");
+  EXPECT_EQ(lines[2], "case.json: /gravity_m_s2: expected a non-zero vector [gx, gy], got [0,0]");
+  EXPECT_EQ(lines[3], "case.json: /solver/threads: expected an integer in [1, 1024], got 0");
+}
+
+TEST(CaseIoErrors, TopLevelAndSchema) {
+  EXPECT_EQ(caseErrors(json::array()), std::vector<std::string>{"case.json: expected a case object, got []"});
+  EXPECT_EQ(oneError({{"schema", "bulkshift.case/2"}}),
+            "case.json: /schema: expected \"bulkshift.case/1\", got \"bulkshift.case/2\"");
+}
+
+TEST(CaseIoErrors, Laws) {
+  EXPECT_EQ(oneError({{"contact", {{"normal", "hooke"}}}}),
+            "case.json: /contact/normal: expected one of \"hertz\", \"seed\", \"linear\", got \"hooke\"");
+  EXPECT_EQ(oneError({{"contact", {{"tangential", 1}}}}),
+            "case.json: /contact/tangential: expected one of \"mindlin\", \"viscous\", got 1");
+}
+
+TEST(CaseIoErrors, Particles) {
+  EXPECT_EQ(oneError({{"particles", {{"inertia", "cube"}}}}),
+            "case.json: /particles/inertia: expected one of \"sphere\", \"disc\", got \"cube\"");
+  EXPECT_EQ(oneError({{"particles", {{"disc_thickness_m", 0.01}}}}),
+            "case.json: /particles/disc_thickness_m: expected nothing (used only with inertia \"disc\"), got 0.01");
+  EXPECT_EQ(oneError({{"particles", {{"size", {{"d_min_m", 0}}}}}}),
+            "case.json: /particles/size/d_min_m: expected a number > 0, got 0");
+  EXPECT_EQ(oneError({{"particles", {{"size", {{"d_min_m", 0.003}, {"d_max_m", 0.002}}}}}}),
+            "case.json: /particles/size/d_max_m: expected a number >= d_min_m (0.003), got 0.002");
+  EXPECT_EQ(oneError({{"particles", {{"size", {{"d_min_m", 0.004}}}}}}),
+            "case.json: /particles/size/d_min_m: expected a number <= d_max_m (default 0.0033), got 0.004");
+  EXPECT_EQ(oneError({{"particles", {{"size", {{"distribution", "discrete"}, {"diameters_m", {0.002, 0.003}},
+                                                {"fractions", {0.5, 0.4}}}}}}}),
+            "case.json: /particles/size/fractions: expected fractions that sum to 1 (within 1e-9; the sum is 0.9), got "
+            "[0.5,0.4]");
+  EXPECT_EQ(oneError({{"particles", {{"size", {{"distribution", "discrete"}, {"diameters_m", {0.002, 0.003}},
+                                                {"fractions", {1.0}}}}}}}),
+            "case.json: /particles/size/fractions: expected an array of 2 fractions (one per diameter), got [1.0]");
+  EXPECT_EQ(oneError({{"particles", {{"size", {{"distribution", "discrete"}, {"diameters_m", {0.002, -0.003}}}}}}}),
+            "case.json: /particles/size/diameters_m/1: expected a number > 0, got -0.003");
+  EXPECT_EQ(oneError({{"particles", {{"size", {{"distribution", "discrete"}, {"diameters_m", {0.002}}, {"d_min_m", 0.001}}}}}}),
+            "case.json: /particles/size/d_min_m: expected nothing (not used with distribution \"discrete\"), got 0.001");
+  EXPECT_EQ(oneError({{"particles", {{"size", {{"distribution", "lognormal"}}}}}}),
+            "case.json: /particles/size/distribution: expected one of \"uniform\", \"truncated_normal\", \"discrete\", got "
+            "\"lognormal\"");
+  EXPECT_EQ(oneError({{"particles", {{"size", {{"distribution", "truncated_normal"}, {"mean_m", 0.01}}}}}}),
+            "case.json: /particles/size/mean_m: expected a number in [d_min_m, d_max_m] = [0.0027, 0.0033], got 0.01");
+}
+
+TEST(CaseIoErrors, Containers) {
+  EXPECT_EQ(oneError({{"container", {{"width_m", -0.1}}}}), "case.json: /container/width_m: expected a number > 0, got -0.1");
+  EXPECT_EQ(caseErrors(json::parse(R"({"container": {"type": "box"}, "fill": {"height_m": 0.1}})")),
+            (std::vector<std::string>{"case.json: /container/width_m: expected a number > 0, got nothing",
+                                      "case.json: /container/height_m: expected a number > 0, got nothing"}));
+  EXPECT_EQ(oneError({{"container", {{"type", "sphere"}}}}),
+            "case.json: /container/type: expected one of \"box\", \"polygon\", \"tilting_box\", got \"sphere\"");
+  EXPECT_EQ(oneError({{"container", {{"length_m", 0.1}}}}),
+            "case.json: /container/length_m: expected nothing (not used with container type \"box\"), got 0.1");
+  EXPECT_EQ(oneError({{"container", {{"open_top", "yes"}}}}),
+            "case.json: /container/open_top: expected true or false, got \"yes\"");
+
+  const json poly = json::parse(R"({"type": "polygon", "walls": [{"points_m": [[0, 0.1], [0, 0], [0.1, 0], [0.1, 0.1]]}]})");
+  json c = poly;
+  c["walls"][0]["points_m"] = json::parse("[[0, 0]]");
+  json doc = minimalCase();
+  doc["container"] = c;
+  EXPECT_EQ(caseErrors(doc), std::vector<std::string>{"case.json: /container/walls/0/points_m: expected an array of at least 2 "
+                                                      "points [x, y], got [[0,0]]"});
+  c = poly;
+  c["walls"][0]["closed"] = true;
+  c["walls"][0]["points_m"] = json::parse("[[0, 0], [0.1, 0.1], [0.1, 0], [0, 0.1]]");  // a bow tie
+  doc["container"] = c;
+  EXPECT_EQ(caseErrors(doc), std::vector<std::string>{"case.json: /container/walls/0/points_m: expected a closed polygon "
+                                                      "whose edges do not cross, got [[0,0],[0.1,0.1],[0.1,0],[0,0.1]]"});
+  c = poly;
+  c["walls"][0]["points_m"][1] = json::parse("[0, \"x\"]");
+  doc["container"] = c;
+  EXPECT_EQ(caseErrors(doc),
+            std::vector<std::string>{"case.json: /container/walls/0/points_m/1: expected a point [x, y] of two numbers, got [0,\"x\"]"});
+  c = poly;
+  c["walls"] = json::array();
+  doc["container"] = c;
+  EXPECT_EQ(caseErrors(doc), std::vector<std::string>{"case.json: /container/walls: expected a non-empty array of walls "
+                                                      "{\"points_m\": [[x, y], ...]}, got []"});
+  c = poly;
+  c["interior_m"] = json::parse("[[0, 0], [0.1, 0.1], [0.1, 0], [0, 0.1]]");
+  doc["container"] = c;
+  EXPECT_EQ(caseErrors(doc), std::vector<std::string>{"case.json: /container/interior_m: expected a simple polygon with a "
+                                                      "non-zero area, got [[0,0],[0.1,0.1],[0.1,0],[0,0.1]]"});
+  doc = json::parse(R"({"container": {"type": "tilting_box", "length_m": 0.2, "height_m": 0.1, "grating_pitch_m": 0.02,
+                        "bar_height_m": 0.003, "bar_width_m": 0.03}, "fill": {"height_m": 0.05}})");
+  EXPECT_EQ(caseErrors(doc), std::vector<std::string>{"case.json: /container/bar_width_m: expected a number in "
+                                                      "(0, grating_pitch_m) = (0, 0.02), got 0.03"});
+}
+
+TEST(CaseIoErrors, Fill) {
+  EXPECT_EQ(caseErrors(json::parse(R"({"container": {"width_m": 0.1, "height_m": 0.1}})")),
+            std::vector<std::string>{"case.json: /fill: expected a fill object with height_m or mass_kg, got nothing"});
+  EXPECT_EQ(oneError({{"fill", {{"mass_kg", 1.0}}}}),
+            "case.json: /fill/mass_kg: expected nothing (height_m is given; give one of height_m and mass_kg), got 1.0");
+  EXPECT_EQ(oneError({{"fill", {{"height_m", nullptr}, {"seed", 2}}}}), "case.json: /fill: expected one of height_m and mass_kg, got {\"seed\":2}");
+  EXPECT_EQ(oneError({{"fill", {{"height_m", 0.06}}}}),
+            "case.json: /fill/height_m: expected a number <= the container height 0.05, got 0.06");
+  EXPECT_EQ(oneError({{"fill", {{"height_m", -1}}}}), "case.json: /fill/height_m: expected a number > 0, got -1");
+  EXPECT_EQ(oneError({{"fill", {{"seed", -1}}}}), "case.json: /fill/seed: expected an integer >= 0, got -1");
+  EXPECT_EQ(oneError({{"fill", {{"seed", 1.5}}}}), "case.json: /fill/seed: expected an integer >= 0, got 1.5");
+  EXPECT_EQ(oneError({{"output", {{"frames", 2.5}}}}), "case.json: /output/frames: expected an integer in [0, 1000000], got 2.5");
+}
+
+TEST(CaseIoErrors, ParseMaterialUsesPointersOnly) {
+  const json doc = json::parse(R"({"walls": [{"friction": -1}]})");
+  core::Diagnostics diag;
+  parseMaterial(doc, "/walls/0", diag);
+  ASSERT_EQ(diag.items.size(), 1u);
+  EXPECT_EQ(diag.items[0].path, "/walls/0/friction");
+  EXPECT_EQ(diag.items[0].message, "expected a number >= 0, got -1");
+  core::Diagnostics missing;
+  parseMaterial(doc, "/nothing", missing);
+  EXPECT_EQ(missing.str(), "error: /nothing: expected a material object, got nothing");
+  core::Diagnostics good;
+  EXPECT_EQ(parseMaterial(json::parse(R"({"friction": 0.2})"), "", good).frictionStatic, 0.2);
+  EXPECT_FALSE(good.hasErrors());
+}
+
+// ---- files -----------------------------------------------------------------------------
+TEST(CaseIoFiles, MissingFile) {
+  EXPECT_EQ(inputErrorText([] { loadCase("no/such/case.json"); }), "error: no/such/case.json: cannot open: No such file or directory");
+  EXPECT_EQ(inputErrorText([] { loadMaterialFile("nope.json"); }), "error: nope.json: cannot open: No such file or directory");
+  EXPECT_EQ(inputErrorText([] { loadCase("/"); }), "error: /: cannot open: Is a directory");
+}
+
+TEST(CaseIoFiles, InvalidJson) {
+  TempDir t;
+  const std::string p = t.write("bad.json", "{\n  \"fill\": {\"height_m\": 0.1,}\n}\n");
+  EXPECT_EQ(inputErrorText([&] { loadCase(p); }),
+            "error: " + p + ": invalid JSON at line 2, column 28: syntax error while parsing object key - unexpected '}'; "
+            "expected string literal");
+  const std::string q = t.write("big.json", "{\n  \"fill\": {\"height_m\": 1e999}}");
+  EXPECT_EQ(inputErrorText([&] { loadCase(q); }),
+            "error: " + q + ": invalid JSON at line 2, column 24: number overflow parsing '1e999'");
+  const std::string e = t.write("empty.json", "");
+  EXPECT_EQ(inputErrorText([&] { loadCase(e); }),
+            "error: " + e + ": invalid JSON at line 1, column 1: syntax error while parsing value - unexpected end of input; "
+            "expected '[', '{', or a literal");
+}
+
+TEST(CaseIoFiles, DuplicateKeys) {
+  TempDir t;
+  const std::string p = t.write("dup.json", R"({"fill": {"height_m": 0.1, "height_m": 0.2}, "container": {"walls": [], "x": [{"a": 1, "a": 2}]}})");
+  EXPECT_EQ(inputErrorText([&] { loadCase(p); }),
+            "error: " + p + ": /fill/height_m: duplicate key (each key may appear only once in an object)\n"
+            "error: " + p + ": /container/x/0/a: duplicate key (each key may appear only once in an object)");
+}
+
+TEST(CaseIoFiles, MaterialReferences) {
+  TempDir t;
+  t.write("mats/sand.json", R"({"name": "sand", "friction": 0.7})");
+  t.write("mats/bad.json", R"({"name": "bad", "friction": -1, "restitution": 2})");
+  const std::string good = t.write("case.json", R"({"material": "mats/sand.json", "wall_material": "mats/sand.json",
+    "container": {"width_m": 0.1, "height_m": 0.1}, "fill": {"height_m": 0.05}})");
+  const CaseSpec c = loadCase(good);
+  EXPECT_EQ(c.world.materials[0].name, "sand");
+  EXPECT_EQ(c.world.materials[1].frictionStatic, 0.7);
+
+  const std::string bad = t.write("bad_case.json", R"({"material": "mats/bad.json", "wall_material": "mats/none.json",
+    "container": {"width_m": 0.1, "height_m": 0.1}, "fill": {"height_m": 0.05}})");
+  const std::string dir = t.path().string();
+  EXPECT_EQ(inputErrorText([&] { loadCase(bad); }),
+            "error: " + dir + "/mats/bad.json: /restitution: expected a number in (0, 1], got 2\n"
+            "error: " + dir + "/mats/bad.json: /friction: expected a number >= 0, got -1\n"
+            "note: " + bad + ": /material: the material file " + dir + "/mats/bad.json is referenced here\n"
+            "error: " + dir + "/mats/none.json: cannot open: No such file or directory\n"
+            "note: " + bad + ": /wall_material: the material file " + dir + "/mats/none.json is referenced here");
+}
+
+// ---- --set -----------------------------------------------------------------------------
+TEST(ApplySets, EditsTheDocument) {
+  json doc = json::parse(R"({"material": {"friction": 0.5}, "walls": [1, 2]})");
+  applySets(doc, {"/material/friction=0.3", "/material/name=sand", "/material/kn=\"7\"", "/fill={\"height_m\": 0.1}",
+                  "/walls/1=5", "/walls/-=6", "/walls/3=7", "/flag=true", "/x=a=b", "/empty="},
+            "case.json");
+  EXPECT_EQ(doc["material"]["friction"], 0.3);
+  EXPECT_EQ(doc["material"]["name"], "sand");  // not JSON: taken as a string
+  EXPECT_EQ(doc["material"]["kn"], "7");
+  EXPECT_EQ(doc["fill"]["height_m"], 0.1);
+  EXPECT_EQ(doc["walls"], json::parse("[1, 5, 6, 7]"));
+  EXPECT_EQ(doc["flag"], true);
+  EXPECT_EQ(doc["x"], "a=b");
+  EXPECT_EQ(doc["empty"], "");
+}
+
+TEST(ApplySets, Errors) {
+  json doc = json::parse(R"({"material": "mats/sand.json", "walls": [1, 2]})");
+  EXPECT_EQ(inputErrorText([&] {
+              applySets(doc, {"material/friction=1", "/a~2=1", "nothing", "/solver/threads=2", "/material/friction=0.3",
+                              "/walls/7=1", "/walls/x=1"},
+                        "case.json");
+            }),
+            "error: case.json: --set: expected a JSON pointer such as /material/friction before the =, got \"material/friction\"\n"
+            "error: case.json: --set: expected a JSON pointer such as /material/friction before the =, got \"/a~2\"\n"
+            "error: case.json: --set: expected POINTER=VALUE (e.g. /material/friction=0.3), got \"nothing\"\n"
+            "error: case.json: /solver/threads: cannot --set: /solver does not exist\n"
+            "error: case.json: /material/friction: cannot --set: /material is string \"mats/sand.json\", not an object or array\n"
+            "error: case.json: /walls/7: cannot --set: /walls is an array of 2 elements; expected an index in [0, 2] or -, got \"7\"\n"
+            "error: case.json: /walls/x: cannot --set: /walls is an array of 2 elements; expected an index in [0, 2] or -, got \"x\"");
+}
+
+TEST(ApplySets, ThroughLoadCaseThenValidated) {
+  TempDir t;
+  const std::string p = t.write("case.json", R"({"container": {"width_m": 0.1, "height_m": 0.1}, "fill": {"height_m": 0.05}})");
+  const CaseSpec c = loadCase(p, {"/fill/seed=42", "/material={\"friction\": 0.25}"});
+  EXPECT_EQ(c.packing.seed, 42u);
+  EXPECT_EQ(c.world.materials[0].frictionStatic, 0.25);
+  EXPECT_EQ(c.document["fill"]["seed"], 42);
+  EXPECT_EQ(inputErrorText([&] { loadCase(p, {"/fill/height_m=-3"}); }),
+            "error: " + p + ": /fill/height_m: expected a number > 0, got -3");
+}

@@ -1,0 +1,18 @@
+# Tests of the case/material files and of the `bulkshift` executable (included from
+# tests/CMakeLists.txt). Label: unit.
+#   cli_case_io_test: parseCase / parseMaterial / applySets / loadCase, exact messages.
+#   cli_test:         runs the built `bulkshift` as a subprocess: exit codes, exact error
+#                     lines, small collide / pour / bench runs, SIGINT cancellation.
+add_executable(cli_case_io_test ${CMAKE_CURRENT_LIST_DIR}/case_io_test.cpp)
+target_link_libraries(cli_case_io_test PRIVATE bulkshift_assess GTest::gtest_main bulkshift_flags)
+target_compile_definitions(cli_case_io_test PRIVATE BULKSHIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME cli_case_io_test COMMAND cli_case_io_test)
+set_tests_properties(cli_case_io_test PROPERTIES LABELS unit)
+
+add_executable(cli_test ${CMAKE_CURRENT_LIST_DIR}/cli_test.cpp)
+target_link_libraries(cli_test PRIVATE GTest::gtest_main bulkshift_flags)
+target_compile_definitions(cli_test PRIVATE BULKSHIFT_EXE="$<TARGET_FILE:bulkshift>"
+                                            BULKSHIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_test bulkshift)
+add_test(NAME cli_test COMMAND cli_test)
+set_tests_properties(cli_test PROPERTIES LABELS unit)
