@@ -140,7 +140,14 @@ nlohmann::json BenchResult::toJson() const {
           {"contacts_per_particle", contactsPerParticle},
           {"setup_seconds", setupSeconds},
           {"rebuilds", rebuilds},
-          {"bytes_per_particle", bytesPerParticle}};
+          {"bytes_per_particle", bytesPerParticle},
+          {"stage_seconds",
+           {{"kick_drift", profile.kickDrift},
+            {"kinematics", profile.kinematics},
+            {"neighbours", profile.neighbours},
+            {"forces", profile.forces},
+            {"kick", profile.kick},
+            {"observe", profile.observe}}}};
 }
 
 namespace {
@@ -245,7 +252,7 @@ BenchResult runBench(const BenchRequest& req, ProgressSink& progress) {
   for (int k = 0; k < steps; ++k) {
     const double th = rate * (s.time + model->dt);
     in.gravity = {9.81 * std::sin(th), -9.81 * std::cos(th)};
-    step(*model, s, *ws, in);
+    step(*model, s, *ws, in, &r.profile);
     if (k % every == 0) progress.progress(0.5 + 0.5 * k / steps, "bench");
   }
   const auto t2 = std::chrono::steady_clock::now();

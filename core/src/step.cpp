@@ -20,6 +20,7 @@ namespace bulkshift::core {
 namespace {
 using Clock = std::chrono::steady_clock;
 constexpr std::size_t kChunk = 2048;  // fixed reduction chunk: sums are thread-count independent
+constexpr std::size_t kSlabs = 16;    // fixed particle slabs for the pair pass (any thread count)
 
 struct StageTimer {
   double* slot;
@@ -255,24 +256,39 @@ void rebuildLists(const Model& m, State& s, Workspace& ws, const std::vector<std
   ws.wallStart.assign(n + 1, 0);
   for (std::size_t p = 0; p < s.wallPairs.size(); ++p) ++ws.wallStart[s.wallPairs.i[p] + 1];
   for (std::size_t k = 0; k < n; ++k) ws.wallStart[k + 1] += ws.wallStart[k];
-  if (T > 1) {
-    ws.adjStart.assign(n + 1, 0);
-    for (std::size_t p = 0; p < s.pairs.size(); ++p) {
-      ++ws.adjStart[s.pairs.i[p] + 1];
-      ++ws.adjStart[s.pairs.j[p] + 1];
-    }
-    for (std::size_t k = 0; k < n; ++k) ws.adjStart[k + 1] += ws.adjStart[k];
-    ws.adj.resize(2 * s.pairs.size());
-    std::vector<std::uint32_t> fill(ws.adjStart.begin(), ws.adjStart.end() - 1);
-    for (std::size_t p = 0; p < s.pairs.size(); ++p) {
-      ws.adj[fill[s.pairs.i[p]]++] = static_cast<std::uint32_t>(p << 1);
-      ws.adj[fill[s.pairs.j[p]]++] = static_cast<std::uint32_t>((p << 1) | 1u);
-    }
-    ws.pfx.resize(s.pairs.size());
-    ws.pfy.resize(s.pairs.size());
-    ws.ptqi.resize(s.pairs.size());
-    ws.ptqj.resize(s.pairs.size());
+  // Slabs: a fixed partition of the particles (by index, so spatial bands after the
+  // sort) that does not depend on the thread count. A pair whose j lies in a later slab
+  // than its i is a cross pair; it is computed first and stored (see ForcePass::run).
+  const std::size_t nslab = std::max<std::size_t>(1, std::min<std::size_t>(kSlabs, n / 64));
+  ws.slabStart.resize(nslab + 1);
+  for (std::size_t k = 0; k <= nslab; ++k) ws.slabStart[k] = static_cast<std::uint32_t>(n * k / nslab);
+  ws.slabOf.resize(n);
+  for (std::size_t k = 0; k < nslab; ++k)
+    for (std::uint32_t a = ws.slabStart[k]; a < ws.slabStart[k + 1]; ++a) ws.slabOf[a] = static_cast<std::uint32_t>(k);
+  ws.cross.clear();
+  for (std::size_t p = 0; p < s.pairs.size(); ++p)
+    if (ws.slabOf[s.pairs.j[p]] != ws.slabOf[s.pairs.i[p]]) ws.cross.push_back(static_cast<std::uint32_t>(p));
+  // Per slab: its range in `cross` (by slab of i) and its incoming cross pairs (by slab
+  // of j), both in ascending pair order.
+  ws.crossStart.assign(nslab + 1, 0);
+  ws.inStart.assign(nslab + 1, 0);
+  for (std::uint32_t c : ws.cross) {
+    ++ws.crossStart[ws.slabOf[s.pairs.i[c]] + 1];
+    ++ws.inStart[ws.slabOf[s.pairs.j[c]] + 1];
   }
+  for (std::size_t k = 0; k < nslab; ++k) {
+    ws.crossStart[k + 1] += ws.crossStart[k];
+    ws.inStart[k + 1] += ws.inStart[k];
+  }
+  ws.incoming.resize(ws.cross.size());
+  {
+    std::vector<std::uint32_t> fill(ws.inStart.begin(), ws.inStart.end() - 1);
+    for (std::size_t c = 0; c < ws.cross.size(); ++c) ws.incoming[fill[ws.slabOf[s.pairs.j[ws.cross[c]]]]++] = static_cast<std::uint32_t>(c);
+  }
+  ws.pfx.resize(ws.cross.size());
+  ws.pfy.resize(ws.cross.size());
+  ws.ptqi.resize(ws.cross.size());
+  ws.ptqj.resize(ws.cross.size());
   ws.touch.resize(s.pairs.size());
   const std::size_t nw2 = s.wallPairs.size();
   ws.wfx.resize(nw2); ws.wfy.resize(nw2); ws.wtq.resize(nw2); ws.wcx.resize(nw2); ws.wcy.resize(nw2);
@@ -446,67 +462,82 @@ struct ForcePass {
     const std::size_t np = s.pairs.size(), nw = s.wallPairs.size();
     const int T = ws.threads;
     const std::size_t ncp = nChunks(np), ncw = nChunks(nw);
-    ws.chunkA.assign(ncp + ncw, 0.0);  // dissipation
-    ws.chunkB.assign(ncp + ncw, 0.0);  // elastic
+    const std::size_t nslab = ws.slabStart.size() - 1;
+    // Partial sums: [0, 2 nslab) the slabs' cross and internal pairs, then the wall chunks.
+    ws.chunkA.assign(2 * nslab + ncw, 0.0);  // dissipation
+    ws.chunkB.assign(2 * nslab + ncw, 0.0);  // elastic
     ws.coordination.assign(n, 0);
-    std::uint32_t contacts = 0;
-    std::vector<double> chunkMax(ncp, 0.0);
-    std::vector<std::uint32_t> chunkArg(ncp, 0);
-    if (T == 1) {
-      std::fill(s.fx.begin(), s.fx.end(), 0.0);
-      std::fill(s.fy.begin(), s.fy.end(), 0.0);
-      std::fill(s.torque.begin(), s.torque.end(), 0.0);
-      for (std::size_t c = 0; c < ncp; ++c) {
+    std::vector<double> chunkMax(2 * nslab, 0.0);
+    std::vector<std::uint32_t> chunkArg(2 * nslab, 0);
+    std::vector<std::uint32_t> chunkCount(2 * nslab, 0);
+    (void)ncp;
+    // Each particle's pair forces are summed in pair order, whatever the thread count:
+    //   phase 1: every slab computes its cross pairs (j in a later slab) into ws.pf*;
+    //   phase 2: every slab starts its particles from zero, adds the incoming cross pairs
+    //   (they precede, in pair order, every pair of the slab that touches the same j),
+    //   then walks its own pairs in order, computing internal ones and scattering to both
+    //   ends, taking stored cross results for the i end.
+#pragma omp parallel num_threads(T)
+    {
+#pragma omp for schedule(static)
+      for (std::size_t k = 0; k < nslab; ++k) {
         double diss = 0.0, el = 0.0, cmax = 0.0;
-        std::uint32_t carg = 0;
-        const std::size_t hi = std::min(np, (c + 1) * kChunk);
-        for (std::size_t p = c * kChunk; p < hi; ++p) {
+        std::uint32_t carg = 0, cnt = 0;
+        for (std::uint32_t c = ws.crossStart[k]; c < ws.crossStart[k + 1]; ++c) {
+          const std::uint32_t p = ws.cross[c];
+          double ovr = 0.0;
+          const bool t = pair(p, ws.pfx[c], ws.pfy[c], ws.ptqi[c], ws.ptqj[c], diss, el, ovr);
+          ws.touch[p] = t;
+          if (t) {
+            ++cnt;
+            if (ovr > cmax) { cmax = ovr; carg = p; }
+          }
+        }
+        ws.chunkA[2 * k] = diss; ws.chunkB[2 * k] = el; chunkMax[2 * k] = cmax; chunkArg[2 * k] = carg;
+        chunkCount[2 * k] = cnt;
+      }
+#pragma omp for schedule(static)
+      for (std::size_t k = 0; k < nslab; ++k) {
+        const std::uint32_t lo = ws.slabStart[k], hi = ws.slabStart[k + 1];
+        for (std::uint32_t a = lo; a < hi; ++a) { s.fx[a] = 0.0; s.fy[a] = 0.0; s.torque[a] = 0.0; }
+        for (std::uint32_t q = ws.inStart[k]; q < ws.inStart[k + 1]; ++q) {
+          const std::uint32_t c = ws.incoming[q];
+          const std::uint32_t p = ws.cross[c];
+          if (!ws.touch[p]) continue;
+          const std::uint32_t j = s.pairs.j[p];
+          s.fx[j] += -ws.pfx[c]; s.fy[j] += -ws.pfy[c]; s.torque[j] += ws.ptqj[c];
+          ++ws.coordination[j];
+        }
+        double diss = 0.0, el = 0.0, cmax = 0.0;
+        std::uint32_t carg = 0, cnt = 0;
+        std::uint32_t nextCross = ws.crossStart[k];
+        const std::uint32_t crossEnd = ws.crossStart[k + 1];
+        for (std::uint32_t p = ws.pairStart[lo]; p < ws.pairStart[hi]; ++p) {
+          const std::uint32_t i = s.pairs.i[p];
+          if (nextCross < crossEnd && ws.cross[nextCross] == p) {
+            const std::uint32_t c = nextCross++;
+            if (!ws.touch[p]) continue;
+            s.fx[i] += ws.pfx[c]; s.fy[i] += ws.pfy[c]; s.torque[i] += ws.ptqi[c];
+            ++ws.coordination[i];
+            continue;
+          }
           double fx, fy, ti, tj, ovr;
           if (!pair(p, fx, fy, ti, tj, diss, el, ovr)) continue;
-          const std::uint32_t i = s.pairs.i[p], j = s.pairs.j[p];
+          const std::uint32_t j = s.pairs.j[p];
           s.fx[i] += fx; s.fy[i] += fy; s.torque[i] += ti;
           s.fx[j] += -fx; s.fy[j] += -fy; s.torque[j] += tj;
           ++ws.coordination[i];
           ++ws.coordination[j];
-          ++contacts;
-          if (ovr > cmax) { cmax = ovr; carg = static_cast<std::uint32_t>(p); }
+          ++cnt;
+          if (ovr > cmax) { cmax = ovr; carg = p; }
         }
-        ws.chunkA[c] = diss; ws.chunkB[c] = el; chunkMax[c] = cmax; chunkArg[c] = carg;
-      }
-    } else {
-#pragma omp parallel for num_threads(T) schedule(static) reduction(+ : contacts)
-      for (std::size_t c = 0; c < ncp; ++c) {
-        double diss = 0.0, el = 0.0, cmax = 0.0;
-        std::uint32_t carg = 0;
-        const std::size_t hi = std::min(np, (c + 1) * kChunk);
-        for (std::size_t p = c * kChunk; p < hi; ++p) {
-          double ovr;
-          const bool t = pair(p, ws.pfx[p], ws.pfy[p], ws.ptqi[p], ws.ptqj[p], diss, el, ovr);
-          ws.touch[p] = t;
-          if (t) {
-            ++contacts;
-            if (ovr > cmax) { cmax = ovr; carg = static_cast<std::uint32_t>(p); }
-          }
-        }
-        ws.chunkA[c] = diss; ws.chunkB[c] = el; chunkMax[c] = cmax; chunkArg[c] = carg;
-      }
-      // Gather in pair order: the same additions, in the same order, as the scatter.
-#pragma omp parallel for num_threads(T) schedule(static)
-      for (std::size_t k = 0; k < n; ++k) {
-        double fx = 0.0, fy = 0.0, tq = 0.0;
-        std::uint16_t z = 0;
-        for (std::uint32_t q = ws.adjStart[k]; q < ws.adjStart[k + 1]; ++q) {
-          const std::uint32_t e = ws.adj[q];
-          const std::uint32_t p = e >> 1;
-          if (!ws.touch[p]) continue;
-          ++z;
-          if ((e & 1u) == 0) { fx += ws.pfx[p]; fy += ws.pfy[p]; tq += ws.ptqi[p]; }
-          else { fx += -ws.pfx[p]; fy += -ws.pfy[p]; tq += ws.ptqj[p]; }
-        }
-        s.fx[k] = fx; s.fy[k] = fy; s.torque[k] = tq;
-        ws.coordination[k] = z;
+        ws.chunkA[2 * k + 1] = diss; ws.chunkB[2 * k + 1] = el; chunkMax[2 * k + 1] = cmax; chunkArg[2 * k + 1] = carg;
+        chunkCount[2 * k + 1] = cnt;
       }
     }
+    std::uint32_t contacts = 0;
+    for (auto c : chunkCount) contacts += c;
+    const std::size_t npart = 2 * nslab;
     // Walls: evaluate in parallel, then add per particle in wall-pair order.
 #pragma omp parallel for num_threads(T) schedule(static) if (T > 1)
     for (std::size_t c = 0; c < ncw; ++c) {
@@ -517,8 +548,8 @@ struct ForcePass {
         ws.wtouch[p] = wall(p, ws.wfx[p], ws.wfy[p], ws.wtq[p], ws.wcx[p], ws.wcy[p], diss, el, ovr);
         ws.wovr[p] = ws.wtouch[p] ? ovr : 0.0;
       }
-      ws.chunkA[ncp + c] = diss;
-      ws.chunkB[ncp + c] = el;
+      ws.chunkA[npart + c] = diss;
+      ws.chunkB[npart + c] = el;
     }
     // Serial: per-particle wall sums (after all pair contributions), loads on the
     // container per segment, work done by the walls.
@@ -577,14 +608,14 @@ struct ForcePass {
       }
       dragWork[c] = dw;
     }
-    s.energy.dissipated += sumChunks(ws.chunkA, ncp + ncw);
-    ws.elastic = sumChunks(ws.chunkB, ncp + ncw);
+    s.energy.dissipated += sumChunks(ws.chunkA, npart + ncw);
+    ws.elastic = sumChunks(ws.chunkB, npart + ncw);
     s.energy.workWalls += wallWork;
     s.energy.workDrag += sumChunks(dragWork, ncn);
     // Largest overlap (max is order-independent; ties keep the first).
     double pmax = 0.0;
     std::uint32_t parg = 0;
-    for (std::size_t c = 0; c < ncp; ++c)
+    for (std::size_t c = 0; c < npart; ++c)
       if (chunkMax[c] > pmax) { pmax = chunkMax[c]; parg = chunkArg[c]; }
     ws.contacts = contacts;
     ws.wallContacts = wcontacts;
@@ -861,7 +892,7 @@ std::size_t memoryBytes(const State& s, const Workspace& w) {
   b += cap(s.pairs.i) + cap(s.pairs.j) + cap(s.pairs.xiT) + cap(s.pairs.mR);
   b += cap(s.wallPairs.i) + cap(s.wallPairs.seg) + cap(s.wallPairs.xiT) + cap(s.wallPairs.mR);
   b += cap(w.refX) + cap(w.refY) + cap(w.cellStart) + cap(w.cellItems) + cap(w.cellOf) + cap(w.pairStart) + cap(w.wallStart);
-  b += cap(w.adjStart) + cap(w.adj) + cap(w.pfx) + cap(w.pfy) + cap(w.ptqi) + cap(w.ptqj) + cap(w.touch);
+  b += cap(w.slabStart) + cap(w.slabOf) + cap(w.cross) + cap(w.crossStart) + cap(w.inStart) + cap(w.incoming) + cap(w.pfx) + cap(w.pfy) + cap(w.ptqi) + cap(w.ptqj) + cap(w.touch);
   b += cap(w.wfx) + cap(w.wfy) + cap(w.wtq) + cap(w.wcx) + cap(w.wcy) + cap(w.wtouch) + cap(w.wovr) + cap(w.coordination);
   b += cap(w.chunkA) + cap(w.chunkB) + cap(w.chunkC) + cap(w.tmpI) + cap(w.tmpJ);
   return b;

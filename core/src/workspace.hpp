@@ -21,11 +21,12 @@ struct Workspace {
   std::vector<std::uint32_t> cellStart, cellItems, cellOf;
   // CSR offsets of the pair and wall-pair tables by particle (size N+1).
   std::vector<std::uint32_t> pairStart, wallStart;
-  // Gather lists (threads > 1): for each particle the pair indices (<<1 | side) in pair order.
-  std::vector<std::uint32_t> adjStart, adj;
-  // Per-pair results.
+  // Fixed particle slabs (index ranges) and the cross pairs between them (ascending
+  // pair index), with each slab's own range in `cross` and its incoming list.
+  std::vector<std::uint32_t> slabStart, slabOf, cross, crossStart, inStart, incoming;
+  // Stored results of the cross pairs (force on i, torques on i and j), by cross index.
   std::vector<double> pfx, pfy, ptqi, ptqj;
-  std::vector<std::uint8_t> touch;
+  std::vector<std::uint8_t> touch;  ///< per pair: touching at the last force pass
   // Per-wall-pair results (force on the particle, contact point in the world).
   std::vector<double> wfx, wfy, wtq, wcx, wcy;
   std::vector<std::uint8_t> wtouch;

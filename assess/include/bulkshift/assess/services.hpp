@@ -59,6 +59,7 @@ struct BenchResult {
   double setupSeconds = 0.0;
   std::uint64_t rebuilds = 0;
   double bytesPerParticle = 0.0;     ///< State + Workspace memory / N
+  core::Profile profile;             ///< per-stage times of the timed part
   nlohmann::json toJson() const;
 };
 BenchResult runBench(const BenchRequest& req, ProgressSink& progress);
