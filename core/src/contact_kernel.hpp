@@ -59,6 +59,15 @@ inline void contactKernel(const PairParams& p, const ContactInput& in, ContactHi
     double kt = p.rawKt;
     if (kt <= 0.0) kt = (N == NormalLaw::Linear) ? (2.0 / 7.0) * np.sN : 8.0 * p.gStar * np.a;
     const double etaT = p.tangentialDamping * np.eta;
+    const double xiOld = h.xiT;
+    // Mindlin's k_t = 8 G* a changes with the overlap: the spring's stored energy changes
+    // by 0.5 (k_t - k_t,old) xi_t^2 with no work done. Book it with the dissipation so
+    // the ledger closes (it is the model's, not a physical, loss or gain).
+    if (p.rawKt <= 0.0 && N != NormalLaw::Linear && xiOld != 0.0) {
+      const double xo = std::max(0.0, in.xi + in.vnMid * dt);
+      const double ktOld = 8.0 * p.gStar * std::sqrt(in.rStar * xo);
+      diss += 0.5 * (ktOld - kt) * xiOld * xiOld;
+    }
     const double xiTrial = h.xiT + in.vtMid * dt;
     const double fTrial = -kt * xiTrial - etaT * in.vt;
     if (std::abs(fTrial) <= p.muS * fn) {
@@ -70,7 +79,9 @@ inline void contactKernel(const PairParams& p, const ContactInput& in, ContactHi
       // it and the dashpot is dropped (LIGGGHTS/MUSEN); the lost spring length is slip.
       const double ft = std::copysign(p.muD * fn, fTrial);
       const double xiNew = -ft / kt;
-      diss += std::abs(ft) * std::abs(xiTrial - xiNew);
+      // Work of the spring force over the lost length, with the force averaged over the
+      // step (the cap can shrink under a loaded spring at the end of a contact).
+      diss += 0.5 * kt * (xiOld + xiNew) * (xiTrial - xiNew);
       h.xiT = xiNew;
       out.ft = ft;
     }
@@ -90,6 +101,13 @@ inline void contactKernel(const PairParams& p, const ContactInput& in, ContactHi
       // at mu_r R* F_n, with a dashpot eta_r * 2 sqrt(I* k_r) dropped at full mobilisation.
       const double kr = 2.25 * np.sN * p.muR * p.muR * in.rStar * in.rStar;
       const double mMax = p.muR * in.rStar * fn;
+      const double mOld = h.mR;
+      if (N != NormalLaw::Linear && mOld != 0.0 && kr > 0.0) {
+        // k_r ~ S_n ~ sqrt(xi) for Hertz and Seed: stored energy 0.5 M^2/k_r changes with it.
+        const double xo = std::max(0.0, in.xi + in.vnMid * dt);
+        const double krOld = kr * std::sqrt(xo / in.xi);
+        if (krOld > 0.0) diss += -0.5 * mOld * mOld * (1.0 / kr - 1.0 / krOld);
+      }
       const double mTrial = h.mR - kr * in.wRelMid * dt;
       if (std::abs(mTrial) <= mMax) {
         h.mR = mTrial;
@@ -98,7 +116,7 @@ inline void contactKernel(const PairParams& p, const ContactInput& in, ContactHi
         diss += cr * in.wRel * in.wRel * dt;
       } else {
         const double m = std::copysign(mMax, mTrial);
-        diss += mMax * std::abs(mTrial - m) / kr;
+        diss += 0.5 * (mOld + m) * (mTrial - m) / kr;
         h.mR = m;
         out.mr = m;
       }

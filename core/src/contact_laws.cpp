@@ -38,7 +38,7 @@ constexpr std::array<LawInfo, 7> kLaws{{
 // interpolation of the exit; the tests check it against an adaptive integrator.
 double dimensionlessRestitution(NormalLaw law, double c) {
   auto acc = [law, c](double x, double v) {
-    if (x <= 0.0) return 0.0;
+    if (x < 0.0 || (x == 0.0 && v <= 0.0)) return 0.0;  // the linear law's jump at first touch counts
     double f;
     if (law == NormalLaw::Hertz) f = x * std::sqrt(x) + c * std::sqrt(std::sqrt(x)) * v;
     else if (law == NormalLaw::Seed) f = x * std::sqrt(x) + c * std::sqrt(x) * v;
@@ -177,7 +177,7 @@ PairParams mixPair(const ContactModel& model, const MaterialSpec& a, const Mater
 }
 
 double normalElasticForce(NormalLaw law, const PairParams& p, double xi, double rStar, double mStar) {
-  ContactInput in{xi, 0.0, 0.0, 0.0, 0.0, 0.0, rStar, mStar, 1.0};
+  ContactInput in{xi, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, rStar, mStar, 1.0};
   switch (law) {
     case NormalLaw::Hertz: return detail::normalPart<NormalLaw::Hertz>(p, in).fEl;
     case NormalLaw::Seed: return detail::normalPart<NormalLaw::Seed>(p, in).fEl;

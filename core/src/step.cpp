@@ -291,7 +291,7 @@ void rebuildLists(const Model& m, State& s, Workspace& ws, const std::vector<std
   ws.ptqj.resize(ws.cross.size());
   ws.touch.resize(s.pairs.size());
   const std::size_t nw2 = s.wallPairs.size();
-  ws.wfx.resize(nw2); ws.wfy.resize(nw2); ws.wtq.resize(nw2); ws.wcx.resize(nw2); ws.wcy.resize(nw2);
+  ws.wfx.resize(nw2); ws.wmr.resize(nw2); ws.wfy.resize(nw2); ws.wtq.resize(nw2); ws.wcx.resize(nw2); ws.wcy.resize(nw2);
   ws.wtouch.resize(nw2);
   ws.wovr.resize(nw2);
   ws.refX = s.x;
@@ -376,13 +376,14 @@ struct ForcePass {
     const double rip = ri - 0.5 * xi, rjp = rj - 0.5 * xi;
     // t = (-ny, nx); rotation contributes -(R_i' w_i + R_j' w_j) along t.
     const double dvx = s.vx[i] - s.vx[j], dvy = s.vy[i] - s.vy[j];
+    const double vnMid = dvx * nx + dvy * ny;
     const double vtMid = -dvx * ny + dvy * nx - (rip * s.omega[i] + rjp * s.omega[j]);
     const double pvx = vpx[i] - vpx[j], pvy = vpy[i] - vpy[j];
     const double vn = pvx * nx + pvy * ny;
     const double vt = -pvx * ny + pvy * nx - (rip * wp[i] + rjp * wp[j]);
     const double mi = 1.0 / s.invMass[i], mj = 1.0 / s.invMass[j];
     const double ii = 1.0 / s.invInertia[i], ij = 1.0 / s.invInertia[j];
-    ContactInput in{xi, vn, vt, wp[i] - wp[j], vtMid, s.omega[i] - s.omega[j], ri * rj / rs, mi * mj / (mi + mj),
+    ContactInput in{xi, vn, vt, wp[i] - wp[j], vnMid, vtMid, s.omega[i] - s.omega[j], ri * rj / rs, mi * mj / (mi + mj),
                     ii * ij / (ii + ij)};
     ContactHistory h{s.pairs.xiT[p], s.pairs.mR[p]};
     ContactOutput out;
@@ -435,12 +436,13 @@ struct ForcePass {
     const double cx = px - rip * nx, cy = py - rip * ny;  // centre of the overlap
     const Vec2 vw = s.container.pointVelocity({cx, cy});
     const double dvx = s.vx[i] - vw.x(), dvy = s.vy[i] - vw.y();
+    const double vnMid = dvx * nx + dvy * ny;
     const double vtMid = -dvx * ny + dvy * nx - rip * s.omega[i];
     const double pvx = vpx[i] - vw.x(), pvy = vpy[i] - vw.y();
     const double vn = pvx * nx + pvy * ny;
     const double vt = -pvx * ny + pvy * nx - rip * wp[i];
     const double wc = s.container.angularVelocity;
-    ContactInput in{xi, vn, vt, wp[i] - wc, vtMid, s.omega[i] - wc, r, 1.0 / s.invMass[i], 1.0 / s.invInertia[i]};
+    ContactInput in{xi, vn, vt, wp[i] - wc, vnMid, vtMid, s.omega[i] - wc, r, 1.0 / s.invMass[i], 1.0 / s.invInertia[i]};
     ContactHistory h{s.wallPairs.xiT[p], s.wallPairs.mR[p]};
     ContactOutput out;
     detail::contactKernel<N, TL, R>(m.wallTable[s.material[i]], in, h, dt, out);
@@ -449,6 +451,7 @@ struct ForcePass {
     fx = out.fn * nx - out.ft * ny;
     fy = out.fn * ny + out.ft * nx;
     tq = -rip * out.ft + out.mr;
+    ws.wmr[p] = out.mr;
     cxw = cx;
     cyw = cy;
     diss += out.dissipated;
@@ -575,8 +578,9 @@ struct ForcePass {
       const Vec2 f{-ws.wfx[p], -ws.wfy[p]};  // on the wall
       const Vec2 c{ws.wcx[p], ws.wcy[p]};
       L.force[k] += f;
-      L.moment[k] += cross(c - pivot, f);
-      wallWork += -f.dot(s.container.pointVelocity(c)) * dt;
+      // The wall also carries the rolling couple -M_r (the particle gets +M_r).
+      L.moment[k] += cross(c - pivot, f) - ws.wmr[p];
+      wallWork += (-f.dot(s.container.pointVelocity(c)) + ws.wmr[p] * s.container.angularVelocity) * dt;
       if (ws.wovr[p] > wmax) { wmax = ws.wovr[p]; warg = static_cast<std::uint32_t>(p); }
     }
     for (std::size_t k = 0; k < nseg; ++k) {

@@ -28,7 +28,7 @@ struct Workspace {
   std::vector<double> pfx, pfy, ptqi, ptqj;
   std::vector<std::uint8_t> touch;  ///< per pair: touching at the last force pass
   // Per-wall-pair results (force on the particle, contact point in the world).
-  std::vector<double> wfx, wfy, wtq, wcx, wcy;
+  std::vector<double> wfx, wfy, wtq, wcx, wcy, wmr;
   std::vector<std::uint8_t> wtouch;
   std::vector<double> wovr;
   // Segments in the world frame at the current pose.

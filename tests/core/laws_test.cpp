@@ -49,7 +49,7 @@ TEST(Mixing, HertzWithoutModulusIsAnInputError) {
 
 namespace {
 ContactInput approach(double xi, double vn, double vt = 0.0) {
-  return ContactInput{xi, vn, vt, 0.0, vt, 0.0, 1e-3, 1e-5, 1e-11};
+  return ContactInput{xi, vn, vt, 0.0, vn, vt, 0.0, 1e-3, 1e-5, 1e-11};
 }
 }  // namespace
 

@@ -45,12 +45,15 @@ struct ContactHistory {
 /// Velocities come twice: the mid-step ones (t + dt/2) move the springs, whose increment
 /// over the step is then exact, and the end-of-step predictions (t + dt, from the last
 /// accelerations) drive the dashpots, so that damping is evaluated at the same instant as
-/// the elastic force (second order; the restitution converges as dt^2).
+/// the elastic force. (The restitution error then falls about as dt^1.25 for Hertz, whose
+/// dashpot ~ xi^(1/4) is singular at first touch, and as dt for the linear law, whose force
+/// jumps there: tests/validation/collision_test.cpp.)
 struct ContactInput {
   double xi;        ///< overlap, m (> 0)
   double vn;        ///< normal relative velocity v_rel . n at t + dt (predicted), m/s
   double vt;        ///< tangential relative velocity at the contact point, t + dt, m/s
   double wRel;      ///< omega_i - omega_j (or - omega_wall) at t + dt, rad/s
+  double vnMid;     ///< normal relative velocity at t + dt/2, m/s (overlap change: -vnMid dt)
   double vtMid;     ///< tangential relative velocity at t + dt/2, m/s (spring increment)
   double wRelMid;   ///< relative rotation rate at t + dt/2, rad/s (rolling spring increment)
   double rStar;     ///< effective radius, m
