@@ -482,7 +482,7 @@ struct ForcePass {
     //   ends, taking stored cross results for the i end.
 #pragma omp parallel num_threads(T)
     {
-#pragma omp for schedule(static)
+#pragma omp for schedule(static, 1)
       for (std::size_t k = 0; k < nslab; ++k) {
         double diss = 0.0, el = 0.0, cmax = 0.0;
         std::uint32_t carg = 0, cnt = 0;
@@ -499,7 +499,7 @@ struct ForcePass {
         ws.chunkA[2 * k] = diss; ws.chunkB[2 * k] = el; chunkMax[2 * k] = cmax; chunkArg[2 * k] = carg;
         chunkCount[2 * k] = cnt;
       }
-#pragma omp for schedule(static)
+#pragma omp for schedule(static, 1)
       for (std::size_t k = 0; k < nslab; ++k) {
         const std::uint32_t lo = ws.slabStart[k], hi = ws.slabStart[k + 1];
         for (std::uint32_t a = lo; a < hi; ++a) { s.fx[a] = 0.0; s.fy[a] = 0.0; s.torque[a] = 0.0; }
