@@ -60,4 +60,14 @@ void TerminalProgress::finish() {
   m_pending = false;
 }
 
+void TerminalProgress::warning(std::string_view message) {
+  if (m_open) {
+    std::fputc('\n', m_out);
+    m_open = false;
+    m_width = 0;
+  }
+  std::fprintf(m_out, "bulkshift: warning: %.*s\n", static_cast<int>(message.size()), message.data());
+  std::fflush(m_out);
+}
+
 }  // namespace bulkshift::cli

@@ -20,6 +20,8 @@ class TerminalProgress final : public assess::ProgressSink {
   TerminalProgress& operator=(const TerminalProgress&) = delete;
 
   void progress(double fraction, std::string_view stage) override;
+  /// Prints "bulkshift: warning: ..." on its own line (ending any progress line first).
+  void warning(std::string_view message) override;
   /// Shows the last state and ends the line (idempotent; the destructor calls it).
   void finish();
 

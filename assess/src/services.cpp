@@ -73,6 +73,7 @@ nlohmann::json PourResult::toJson() const {
 PourResult runPour(const CaseSpec& c, const std::string& outDir, ProgressSink& progress, const CancelToken& cancel) {
   Diagnostics warn;
   auto model = compile(c.world, &warn);
+  for (const auto& d : warn.items) progress.warning((c.source.empty() ? "" : c.source + ": ") + d.path + ": " + d.message);
   fs::create_directories(fs::path(outDir) / "frames");
   State s;
   WorkspacePtr ws = makeWorkspace(*model);

@@ -42,8 +42,8 @@ void checkMaterial(const MaterialSpec& m, const std::string& at, Diagnostics& d)
   auto bad = [&](const char* field, const std::string& what, double v) {
     d.error(at + "/" + field, "expected " + what + ", got " + num(v));
   };
-  if (!(m.density > 0.0) || !std::isfinite(m.density)) bad("density", "a number > 0", m.density);
-  if (!(m.youngsModulus >= 0.0) || !std::isfinite(m.youngsModulus)) bad("youngs_modulus", "a number >= 0", m.youngsModulus);
+  if (!(m.density > 0.0) || !std::isfinite(m.density)) bad("density_kg_m3", "a number > 0", m.density);
+  if (!(m.youngsModulus >= 0.0) || !std::isfinite(m.youngsModulus)) bad("youngs_modulus_pa", "a number >= 0", m.youngsModulus);
   if (!(m.poissonRatio > -1.0 && m.poissonRatio < 0.5)) bad("poisson_ratio", "a number in (-1, 0.5)", m.poissonRatio);
   if (!(m.restitution > 0.0 && m.restitution <= 1.0)) bad("restitution", "a number in (0, 1]", m.restitution);
   if (!(m.frictionStatic >= 0.0) || !std::isfinite(m.frictionStatic)) bad("friction_static", "a number >= 0", m.frictionStatic);
@@ -54,7 +54,7 @@ void checkMaterial(const MaterialSpec& m, const std::string& at, Diagnostics& d)
   if (!(m.tangentialDamping >= 0.0) || !std::isfinite(m.tangentialDamping))
     bad("tangential_damping", "a number >= 0", m.tangentialDamping);
   if (!(m.restitutionSpeed > 0.0) || !std::isfinite(m.restitutionSpeed))
-    bad("restitution_speed", "a number > 0", m.restitutionSpeed);
+    bad("restitution_speed_m_s", "a number > 0", m.restitutionSpeed);
   for (auto [name, v] : {std::pair{"kn", m.kn}, {"gamma_n", m.gammaN}, {"gamma_s", m.gammaS}, {"kt", m.kt}})
     if (v && (!(*v >= 0.0) || !std::isfinite(*v))) bad(name, "a number >= 0", *v);
 }
@@ -89,7 +89,7 @@ std::shared_ptr<const Model> compile(const WorldSpec& spec, Diagnostics* warning
       d.error("/particles/size/sd", "expected a number > 0, got " + num(sz.sd));
   }
   if (ps.inertia == Inertia::Disc && !(ps.discThickness >= 0.0))
-    d.error("/particles/disc_thickness", "expected a number >= 0, got " + num(ps.discThickness));
+    d.error("/particles/disc_thickness_m", "expected a number >= 0, got " + num(ps.discThickness));
   // Walls
   for (std::size_t pl = 0; pl < spec.container.walls.size(); ++pl) {
     const auto& line = spec.container.walls[pl];
@@ -120,10 +120,10 @@ std::shared_ptr<const Model> compile(const WorldSpec& spec, Diagnostics* warning
   if (m->segments.empty()) d.error("/container/walls", "expected at least one wall segment");
   if (!spec.gravity.allFinite()) d.error("/gravity", "expected finite numbers");
   const auto& sv = spec.solver;
-  if (!(sv.timeStep >= 0.0) || !std::isfinite(sv.timeStep)) d.error("/solver/time_step", "expected a number >= 0, got " + num(sv.timeStep));
+  if (!(sv.timeStep >= 0.0) || !std::isfinite(sv.timeStep)) d.error("/solver/time_step_s", "expected a number >= 0, got " + num(sv.timeStep));
   if (!(sv.contactTimeFraction >= 0.0)) d.error("/solver/contact_time_fraction", "expected a number >= 0");
-  if (!(sv.impactSpeed > 0.0)) d.error("/solver/impact_speed", "expected a number > 0, got " + num(sv.impactSpeed));
-  if (!(sv.skin >= 0.0)) d.error("/solver/skin", "expected a number >= 0, got " + num(sv.skin));
+  if (!(sv.impactSpeed > 0.0)) d.error("/solver/impact_speed_m_s", "expected a number > 0, got " + num(sv.impactSpeed));
+  if (!(sv.skin >= 0.0)) d.error("/solver/skin_m", "expected a number >= 0, got " + num(sv.skin));
   if (sv.threads < 1 || sv.threads > 256) d.error("/solver/threads", "expected a whole number in [1, 256], got " + num(sv.threads));
   if (sv.sortInterval < 0) d.error("/solver/sort_interval", "expected a whole number >= 0");
   if (d.hasErrors()) throw InputError(d);
@@ -195,7 +195,7 @@ std::shared_ptr<const Model> compile(const WorldSpec& spec, Diagnostics* warning
     ts.chosen = sv.timeStep;
     ts.unsafe = sv.timeStep > ts.contactTime / 20.0 || (ts.rayleighTime > 0 && sv.timeStep > 0.4 * ts.rayleighTime);
     if (ts.unsafe && warnings)
-      warnings->warning("/solver/time_step", "time step " + num(sv.timeStep) + " s is above the safe limit (t_c/20 = " +
+      warnings->warning("/solver/time_step_s", "time step " + num(sv.timeStep) + " s is above the safe limit (t_c/20 = " +
                                                  num(ts.contactTime / 20.0) + " s, 0.4 Rayleigh time = " +
                                                  num(0.4 * ts.rayleighTime) + " s); the run may be inaccurate or blow up");
   } else {

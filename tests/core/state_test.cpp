@@ -127,7 +127,7 @@ TEST(Compile, BadSpecsAreInputErrorsNamingTheField) {
     FAIL();
   } catch (const InputError& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("/materials/0/density"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("/materials/0/density_kg_m3"), std::string::npos) << msg;
     EXPECT_NE(msg.find("/solver/threads"), std::string::npos) << msg;
   }
 }
@@ -139,7 +139,7 @@ TEST(Compile, UnsafeUserTimeStepIsWarned) {
   auto m = compile(w, &warn);
   EXPECT_TRUE(m->timeStep.unsafe);
   ASSERT_FALSE(warn.items.empty());
-  EXPECT_EQ(warn.items[0].path, "/solver/time_step");
+  EXPECT_EQ(warn.items[0].path, "/solver/time_step_s");
 }
 
 TEST(Step, BlowUpNamesTheStepAndParticle) {

@@ -13,6 +13,8 @@ class ProgressSink {
   virtual ~ProgressSink() = default;
   /// fraction in [0, 1]; stage is a short label ("pour", "settle", "tilt 12.5 deg").
   virtual void progress(double fraction, std::string_view stage) = 0;
+  /// A warning the user should see now (an unsafe time step, say); "path: message".
+  virtual void warning(std::string_view) {}
 };
 
 class NullProgress final : public ProgressSink {
