@@ -40,6 +40,24 @@ BENCHMARK(BM_AnchorTilt)
     ->UseManualTime()
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
+
+// Time to result: the quick start's main job (pour and settle the default example).
+void BM_PourDefaultExample(benchmark::State& st) {
+  const char* src = std::getenv("BULKSHIFT_SOURCE_DIR");
+  const std::filesystem::path root = src ? src : BULKSHIFT_SOURCE_DIR_DEFAULT;
+  auto c = assess::loadCase((root / "examples" / "default-pour.json").string());
+  c.world.solver.threads = static_cast<int>(st.range(0));
+  const auto out = std::filesystem::temp_directory_path() / "bulkshift_bench_pour";
+  assess::NullProgress quiet;
+  assess::CancelToken cancel;
+  for (auto _ : st) {
+    const auto r = assess::runPour(c, out.string(), quiet, cancel);
+    st.counters["particles"] = static_cast<double>(r.packing.particles);
+    st.counters["simulated_s"] = r.packing.settleTime;
+  }
+  std::filesystem::remove_all(out);
+}
+BENCHMARK(BM_PourDefaultExample)->Arg(1)->Arg(2)->ArgName("threads")->Iterations(1)->Unit(benchmark::kSecond);
 }  // namespace
 
 BENCHMARK_MAIN();

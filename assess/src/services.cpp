@@ -91,13 +91,25 @@ PourResult runPour(const CaseSpec& c, const std::string& outDir, ProgressSink& p
     pvd.add(s.time, "frames/" + name);
   };
   PackingResult res;
+  double maxOverlap = 0.0;
+  std::uint32_t maxEscaped = 0;
   try {
   res = pourAndSettle(*model, c.packing, s, *ws, {}, [&](double f, const char* stage) {
     progress.progress(f, stage);
+    const StepEvents ev = lastStepEvents(*model, *ws);
+    if (ev.maxOverlapRatio > maxOverlap) {
+      if (ev.overlapWarning && maxOverlap <= c.world.solver.overlapWarning)
+        progress.warning("overlap of " + std::to_string(100.0 * ev.maxOverlapRatio) +
+                         " % of a diameter (above " + std::to_string(100.0 * c.world.solver.overlapWarning) +
+                         " %): the contacts are too soft for this load, or the time step too large");
+      maxOverlap = ev.maxOverlapRatio;
+    }
+    maxEscaped = std::max(maxEscaped, ev.escaped);
     if (s.time >= nextRow) {
       const Vec2 com = centreOfMass(s);
       const Energies e = energies(*model, s, *ws);
-      csv.row({s.time, static_cast<double>(s.size()), e.kinetic, com.x(), com.y(), 0.0, 0.0, e.residual});
+      csv.row({s.time, static_cast<double>(s.size()), e.kinetic, com.x(), com.y(), static_cast<double>(ev.contacts),
+               ev.maxOverlapRatio, e.residual});
       nextRow = s.time + c.output.csvInterval;
     }
     if (c.output.frames > 0 && s.time >= nextFrame && frame < c.output.frames) {
@@ -124,8 +136,13 @@ PourResult runPour(const CaseSpec& c, const std::string& outDir, ProgressSink& p
   j["time_step_s"] = model->dt;
   j["contact_time_s"] = model->timeStep.contactTime;
   j["case"] = c.source;
+  j["max_overlap_ratio"] = maxOverlap;
+  j["particles_escaped"] = maxEscaped;
   j["warnings"] = nlohmann::json::array();
   for (const auto& d : warn.items) j["warnings"].push_back(d.path + ": " + d.message);
+  if (maxOverlap > c.world.solver.overlapWarning)
+    j["warnings"].push_back("max overlap " + std::to_string(100.0 * maxOverlap) + " % of a diameter");
+  if (maxEscaped > 0) j["warnings"].push_back(std::to_string(maxEscaped) + " particles left the container");
   writeFileAtomic(out.summary, j.dump(2) + "\n");
   return out;
 }

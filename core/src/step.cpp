@@ -902,4 +902,14 @@ std::size_t memoryBytes(const State& s, const Workspace& w) {
   return b;
 }
 std::uint64_t rebuildCount(const Workspace& ws) { return ws.rebuilds; }
+StepEvents lastStepEvents(const Model& m, const Workspace& ws) {
+  StepEvents ev;
+  ev.maxOverlapRatio = ws.maxOverlapRatio;
+  ev.contacts = ws.contacts;
+  ev.wallContacts = ws.wallContacts;
+  ev.overlapWarning = ws.maxOverlapRatio > m.spec.solver.overlapWarning;
+  ev.escaped = ws.escaped;
+  ev.firstEscapedId = ws.firstEscaped;
+  return ev;
+}
 }  // namespace bulkshift::core

@@ -97,4 +97,6 @@ namespace bulkshift::core {
 std::size_t memoryBytes(const State& s, const Workspace& ws);
 /// Neighbour-list rebuilds and spatial sorts done by this workspace.
 std::uint64_t rebuildCount(const Workspace& ws);
+/// The observations of the last step (what step() fills into StepEvents).
+StepEvents lastStepEvents(const Model& model, const Workspace& ws);
 }  // namespace bulkshift::core
