@@ -293,7 +293,6 @@ void rebuildLists(const Model& m, State& s, Workspace& ws, const std::vector<std
   const std::size_t nw2 = s.wallPairs.size();
   ws.wfx.resize(nw2); ws.wmr.resize(nw2); ws.wfy.resize(nw2); ws.wtq.resize(nw2); ws.wcx.resize(nw2); ws.wcy.resize(nw2);
   ws.wtouch.resize(nw2);
-  ws.wovr.resize(nw2);
   ws.refX = s.x;
   ws.refY = s.y;
   ws.refPose = s.container;
@@ -460,26 +459,36 @@ struct ForcePass {
     return true;
   }
 
-  void run(const StepInputs& in) {
+  // One force pass. With `kick`, the second half kick of velocity Verlet is fused into it,
+  // per slab, as soon as a particle's force is complete (one sweep over the particles).
+  void run(const StepInputs& in, bool kick) {
     const std::size_t n = s.size();
     const std::size_t np = s.pairs.size(), nw = s.wallPairs.size();
     const int T = ws.threads;
-    const std::size_t ncp = nChunks(np), ncw = nChunks(nw);
     const std::size_t nslab = ws.slabStart.size() - 1;
-    // Partial sums: [0, 2 nslab) the slabs' cross and internal pairs, then the wall chunks.
-    ws.chunkA.assign(2 * nslab + ncw, 0.0);  // dissipation
-    ws.chunkB.assign(2 * nslab + ncw, 0.0);  // elastic
+    // Partial sums per slab: [3k] its cross pairs, [3k+1] its internal pairs, [3k+2] its
+    // particles' walls; summed in index order, so the totals do not depend on T.
+    const std::size_t npart = 3 * nslab;
+    ws.chunkA.assign(npart, 0.0);  // dissipation
+    ws.chunkB.assign(npart, 0.0);  // elastic
+    ws.chunkC.assign(nslab, 0.0);  // drag work
     ws.coordination.assign(n, 0);
-    std::vector<double> chunkMax(2 * nslab, 0.0);
-    std::vector<std::uint32_t> chunkArg(2 * nslab, 0);
-    std::vector<std::uint32_t> chunkCount(2 * nslab, 0);
-    (void)ncp;
-    // Each particle's pair forces are summed in pair order, whatever the thread count:
+    std::vector<double> chunkMax(npart, 0.0), slabV2(nslab, 0.0);
+    std::vector<std::uint32_t> chunkArg(npart, 0), chunkCount(npart, 0), slabEscaped(nslab, 0);
+    std::vector<int> slabBad(nslab, 0);
+    const double gxv = in.gravity.x(), gyv = in.gravity.y();
+    const double drag = in.dragTime > 0.0 ? 1.0 / in.dragTime : 0.0;
+    const double h = 0.5 * dt;
+    const double px = s.container.pivotWorld.x(), py = s.container.pivotWorld.y();
+    const double reach = 1.5 * m.wallRadius, reach2 = reach * reach;
+    // Each particle's forces are summed in pair order, then wall-pair order, then gravity
+    // and drag, whatever the thread count:
     //   phase 1: every slab computes its cross pairs (j in a later slab) into ws.pf*;
     //   phase 2: every slab starts its particles from zero, adds the incoming cross pairs
     //   (they precede, in pair order, every pair of the slab that touches the same j),
     //   then walks its own pairs in order, computing internal ones and scattering to both
-    //   ends, taking stored cross results for the i end.
+    //   ends, taking stored cross results for the i end; then per particle its walls,
+    //   gravity, drag and (in a step) the half kick.
 #pragma omp parallel num_threads(T)
     {
 #pragma omp for schedule(static, 1)
@@ -496,8 +505,8 @@ struct ForcePass {
             if (ovr > cmax) { cmax = ovr; carg = p; }
           }
         }
-        ws.chunkA[2 * k] = diss; ws.chunkB[2 * k] = el; chunkMax[2 * k] = cmax; chunkArg[2 * k] = carg;
-        chunkCount[2 * k] = cnt;
+        ws.chunkA[3 * k] = diss; ws.chunkB[3 * k] = el; chunkMax[3 * k] = cmax; chunkArg[3 * k] = carg;
+        chunkCount[3 * k] = cnt;
       }
 #pragma omp for schedule(static, 1)
       for (std::size_t k = 0; k < nslab; ++k) {
@@ -534,28 +543,54 @@ struct ForcePass {
           ++cnt;
           if (ovr > cmax) { cmax = ovr; carg = p; }
         }
-        ws.chunkA[2 * k + 1] = diss; ws.chunkB[2 * k + 1] = el; chunkMax[2 * k + 1] = cmax; chunkArg[2 * k + 1] = carg;
-        chunkCount[2 * k + 1] = cnt;
+        ws.chunkA[3 * k + 1] = diss; ws.chunkB[3 * k + 1] = el; chunkMax[3 * k + 1] = cmax; chunkArg[3 * k + 1] = carg;
+        chunkCount[3 * k + 1] = cnt;
+        // The slab's particles are complete but for walls and body forces.
+        double wdiss = 0.0, wel = 0.0, wmax = 0.0, dw = 0.0, v2max = 0.0;
+        std::uint32_t warg = 0, wcnt = 0, esc = 0;
+        int bad = 0;
+        for (std::uint32_t a = lo; a < hi; ++a) {
+          for (std::uint32_t p = ws.wallStart[a]; p < ws.wallStart[a + 1]; ++p) {
+            double ovr = 0.0;
+            const bool t = wall(p, ws.wfx[p], ws.wfy[p], ws.wtq[p], ws.wcx[p], ws.wcy[p], wdiss, wel, ovr);
+            ws.wtouch[p] = t;
+            if (!t) continue;
+            s.fx[a] += ws.wfx[p]; s.fy[a] += ws.wfy[p]; s.torque[a] += ws.wtq[p];
+            ++ws.coordination[a];
+            ++wcnt;
+            if (ovr > wmax) { wmax = ovr; warg = p; }
+          }
+          const double im = s.invMass[a], mass = 1.0 / im;
+          s.fx[a] += mass * gxv;
+          s.fy[a] += mass * gyv;
+          if (drag > 0.0) {
+            // Settling drag (documented settling phase only), on the mid-step velocity.
+            const double dfx = -mass * drag * s.vx[a], dfy = -mass * drag * s.vy[a];
+            s.fx[a] += dfx;
+            s.fy[a] += dfy;
+            const double dtq = -(1.0 / s.invInertia[a]) * drag * s.omega[a];
+            s.torque[a] += dtq;
+            dw += (dfx * s.vx[a] + dfy * s.vy[a] + dtq * s.omega[a]) * dt;
+          }
+          if (kick) {
+            s.vx[a] += h * im * s.fx[a];
+            s.vy[a] += h * im * s.fy[a];
+            s.omega[a] += h * s.invInertia[a] * s.torque[a];
+            if (!std::isfinite(s.vx[a] + s.vy[a] + s.omega[a] + s.x[a] + s.y[a])) bad = 1;
+            v2max = std::max(v2max, s.vx[a] * s.vx[a] + s.vy[a] * s.vy[a]);
+            const double ex = s.x[a] - px, ey = s.y[a] - py;
+            esc += ex * ex + ey * ey > reach2;
+          }
+        }
+        ws.chunkA[3 * k + 2] = wdiss; ws.chunkB[3 * k + 2] = wel; chunkMax[3 * k + 2] = wmax; chunkArg[3 * k + 2] = warg;
+        chunkCount[3 * k + 2] = wcnt;
+        ws.chunkC[k] = dw;
+        slabV2[k] = v2max;
+        slabEscaped[k] = esc;
+        slabBad[k] = bad;
       }
     }
-    std::uint32_t contacts = 0;
-    for (auto c : chunkCount) contacts += c;
-    const std::size_t npart = 2 * nslab;
-    // Walls: evaluate in parallel, then add per particle in wall-pair order.
-#pragma omp parallel for num_threads(T) schedule(static) if (T > 1)
-    for (std::size_t c = 0; c < ncw; ++c) {
-      double diss = 0.0, el = 0.0;
-      const std::size_t hi = std::min(nw, (c + 1) * kChunk);
-      for (std::size_t p = c * kChunk; p < hi; ++p) {
-        double ovr = 0.0;
-        ws.wtouch[p] = wall(p, ws.wfx[p], ws.wfy[p], ws.wtq[p], ws.wcx[p], ws.wcy[p], diss, el, ovr);
-        ws.wovr[p] = ws.wtouch[p] ? ovr : 0.0;
-      }
-      ws.chunkA[npart + c] = diss;
-      ws.chunkB[npart + c] = el;
-    }
-    // Serial: per-particle wall sums (after all pair contributions), loads on the
-    // container per segment, work done by the walls.
+    // Serial: the loads on the container per segment (wall-pair order) and the wall work.
     WallLoads& L = ws.loads;
     const std::size_t nseg = m.segments.size();
     L.force.assign(nseg, Vec2::Zero());
@@ -563,77 +598,65 @@ struct ForcePass {
     L.totalForce.setZero();
     L.totalMoment = 0.0;
     double wallWork = 0.0;
-    std::uint32_t wcontacts = 0;
-    double wmax = 0.0;
-    std::uint32_t warg = 0;
     const Vec2 pivot = s.container.pivotWorld;
     for (std::size_t p = 0; p < nw; ++p) {
       if (!ws.wtouch[p]) continue;
-      const std::uint32_t i = s.wallPairs.i[p], k = s.wallPairs.seg[p];
-      s.fx[i] += ws.wfx[p];
-      s.fy[i] += ws.wfy[p];
-      s.torque[i] += ws.wtq[p];
-      ++ws.coordination[i];
-      ++wcontacts;
+      const std::uint32_t k = s.wallPairs.seg[p];
       const Vec2 f{-ws.wfx[p], -ws.wfy[p]};  // on the wall
       const Vec2 c{ws.wcx[p], ws.wcy[p]};
       L.force[k] += f;
       // The wall also carries the rolling couple -M_r (the particle gets +M_r).
       L.moment[k] += cross(c - pivot, f) - ws.wmr[p];
       wallWork += (-f.dot(s.container.pointVelocity(c)) + ws.wmr[p] * s.container.angularVelocity) * dt;
-      if (ws.wovr[p] > wmax) { wmax = ws.wovr[p]; warg = static_cast<std::uint32_t>(p); }
     }
     for (std::size_t k = 0; k < nseg; ++k) {
       L.totalForce += L.force[k];
       L.totalMoment += L.moment[k];
     }
-    // Body forces: gravity, then the settling drag (documented settling phase only).
-    const double gxv = in.gravity.x(), gyv = in.gravity.y();
-    const double drag = in.dragTime > 0.0 ? 1.0 / in.dragTime : 0.0;
-    const std::size_t ncn = nChunks(n);
-    std::vector<double> dragWork(ncn, 0.0);
-#pragma omp parallel for num_threads(T) schedule(static)
-    for (std::size_t c = 0; c < ncn; ++c) {
-      double dw = 0.0;
-      const std::size_t hi = std::min(n, (c + 1) * kChunk);
-      for (std::size_t k = c * kChunk; k < hi; ++k) {
-        const double mass = 1.0 / s.invMass[k];
-        s.fx[k] += mass * gxv;
-        s.fy[k] += mass * gyv;
-        if (drag > 0.0) {
-          const double dfx = -mass * drag * s.vx[k], dfy = -mass * drag * s.vy[k];
-          s.fx[k] += dfx;
-          s.fy[k] += dfy;
-          const double inertia = 1.0 / s.invInertia[k];
-          const double dtq = -inertia * drag * s.omega[k];
-          s.torque[k] += dtq;
-          dw += (dfx * s.vx[k] + dfy * s.vy[k] + dtq * s.omega[k]) * dt;
-        }
-      }
-      dragWork[c] = dw;
-    }
-    s.energy.dissipated += sumChunks(ws.chunkA, npart + ncw);
-    ws.elastic = sumChunks(ws.chunkB, npart + ncw);
+    s.energy.dissipated += sumChunks(ws.chunkA, npart);
+    ws.elastic = sumChunks(ws.chunkB, npart);
     s.energy.workWalls += wallWork;
-    s.energy.workDrag += sumChunks(dragWork, ncn);
+    s.energy.workDrag += sumChunks(ws.chunkC, nslab);
     // Largest overlap (max is order-independent; ties keep the first).
-    double pmax = 0.0;
-    std::uint32_t parg = 0;
-    for (std::size_t c = 0; c < npart; ++c)
-      if (chunkMax[c] > pmax) { pmax = chunkMax[c]; parg = chunkArg[c]; }
+    double omax = 0.0;
+    std::size_t oarg = npart;
+    std::uint32_t contacts = 0, wcontacts = 0;
+    for (std::size_t c = 0; c < npart; ++c) {
+      if (c % 3 == 2) wcontacts += chunkCount[c];
+      else contacts += chunkCount[c];
+      if (chunkMax[c] > omax) { omax = chunkMax[c]; oarg = c; }
+    }
     ws.contacts = contacts;
     ws.wallContacts = wcontacts;
-    if (pmax >= wmax) {
-      ws.maxOverlapRatio = pmax;
-      ws.maxOverlapI = np ? s.pairs.i[parg] : 0;
-      ws.maxOverlapJ = np ? s.pairs.j[parg] : 0;
-    } else {
-      ws.maxOverlapRatio = wmax;
-      ws.maxOverlapI = s.wallPairs.i[warg];
+    ws.maxOverlapRatio = omax;
+    if (oarg < npart && oarg % 3 == 2) {
+      ws.maxOverlapI = s.wallPairs.i[chunkArg[oarg]];
       ws.maxOverlapJ = ~0u;
+    } else if (oarg < npart) {
+      ws.maxOverlapI = s.pairs.i[chunkArg[oarg]];
+      ws.maxOverlapJ = s.pairs.j[chunkArg[oarg]];
     }
+    (void)np;
     s.gravity = in.gravity;
     s.forcesValid = true;
+    if (kick) {
+      double v2 = 0.0;
+      std::uint32_t esc = 0;
+      int bad = 0;
+      for (std::size_t k = 0; k < nslab; ++k) {
+        v2 = std::max(v2, slabV2[k]);
+        esc += slabEscaped[k];
+        bad |= slabBad[k];
+      }
+      ws.maxSpeed2 = v2;
+      ws.escaped = esc;
+      ws.nonFinite = bad != 0;
+      if (esc)
+        for (std::size_t a = 0; a < n; ++a) {
+          const double ex = s.x[a] - px, ey = s.y[a] - py;
+          if (ex * ex + ey * ey > reach2) { ws.firstEscaped = s.id[a]; break; }
+        }
+    }
   }
 };
 
@@ -657,13 +680,14 @@ void dispatch(const ContactModel& cm, F&& f) {
   }
 }
 
-void computeForces(const Model& m, State& s, Workspace& ws, const StepInputs& in, double dt, bool predicted) {
+void computeForces(const Model& m, State& s, Workspace& ws, const StepInputs& in, double dt, bool predicted,
+                   bool kick) {
   const double* vx = predicted ? ws.vpx.data() : s.vx.data();
   const double* vy = predicted ? ws.vpy.data() : s.vy.data();
   const double* w = predicted ? ws.wp.data() : s.omega.data();
   dispatch(m.contact, [&]<NormalLaw N, TangentialLaw T, RollingLaw R>() {
     ForcePass<N, T, R> pass{m, s, ws, dt, vx, vy, w};
-    pass.run(in);
+    pass.run(in, kick);
   });
 }
 
@@ -711,41 +735,17 @@ void halfKickAndDrift(const Model& m, State& s, Workspace& ws, const StepInputs&
   s.energy.workGravity += gmid.x() * sumChunks(wgx, nc) + gmid.y() * sumChunks(wgy, nc);
 }
 
+// The second half kick itself is fused into the force pass; this stage reports a
+// non-finite value found there, naming the particle.
 void halfKick(const Model& m, State& s, Workspace& ws) {
-  const double h = 0.5 * m.dt;
-  const std::size_t n = s.size();
-  int bad = 0;
-  double vmax2 = 0.0;
-  std::uint32_t escaped = 0;
-  const double px = s.container.pivotWorld.x(), py = s.container.pivotWorld.y();
-  const double reach = 1.5 * m.wallRadius, reach2 = reach * reach;
-#pragma omp parallel for num_threads(ws.threads) schedule(static) reduction(| : bad) reduction(max : vmax2) reduction(+ : escaped)
-  for (std::size_t k = 0; k < n; ++k) {
-    const double im = s.invMass[k];
-    s.vx[k] += h * im * s.fx[k];
-    s.vy[k] += h * im * s.fy[k];
-    s.omega[k] += h * s.invInertia[k] * s.torque[k];
-    if (!std::isfinite(s.vx[k] + s.vy[k] + s.omega[k] + s.x[k] + s.y[k])) bad = 1;
-    vmax2 = std::max(vmax2, s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k]);
-    const double dx = s.x[k] - px, dy = s.y[k] - py;
-    escaped += dx * dx + dy * dy > reach2;
-  }
-  ws.maxSpeed2 = vmax2;
-  ws.escaped = escaped;
-  if (escaped)
-    for (std::size_t k = 0; k < n; ++k) {
-      const double dx = s.x[k] - px, dy = s.y[k] - py;
-      if (dx * dx + dy * dy > reach2) { ws.firstEscaped = s.id[k]; break; }
+  if (!ws.nonFinite) return;
+  for (std::size_t k = 0; k < s.size(); ++k)
+    if (!std::isfinite(s.vx[k] + s.vy[k] + s.omega[k] + s.x[k] + s.y[k])) {
+      std::ostringstream o;
+      o << "the run blew up at step " << s.stepIndex << " (t = " << s.time << " s): non-finite position or velocity of particle id "
+        << s.id[k] << "; the time step " << m.dt << " s is probably too large for the contact stiffness";
+      throw RunError(o.str());
     }
-  if (bad) {
-    for (std::size_t k = 0; k < n; ++k)
-      if (!std::isfinite(s.vx[k] + s.vy[k] + s.omega[k] + s.x[k] + s.y[k])) {
-        std::ostringstream o;
-        o << "the run blew up at step " << s.stepIndex << " (t = " << s.time << " s): non-finite position or velocity of particle id "
-          << s.id[k] << "; the time step " << m.dt << " s is probably too large for the contact stiffness";
-        throw RunError(o.str());
-      }
-  }
 }
 
 void observe(const Model& m, const State& s, const Workspace& ws, StepEvents* ev) {
@@ -802,7 +802,7 @@ void prepare(const Model& model, State& s, Workspace& ws, const StepInputs& in) 
   s.container = in.pose;
   ws.valid = false;
   updateNeighbours(model, s, ws, nullptr);
-  computeForces(model, s, ws, in, 0.0, false);
+  computeForces(model, s, ws, in, 0.0, false, false);
 }
 
 void step(const Model& m, State& s, Workspace& ws, const StepInputs& in, Profile* prof, StepEvents* ev) {
@@ -828,7 +828,7 @@ void step(const Model& m, State& s, Workspace& ws, const StepInputs& in, Profile
   }
   {
     StageTimer t(prof ? &prof->forces : nullptr);
-    computeForces(m, s, ws, in, m.dt, true);
+    computeForces(m, s, ws, in, m.dt, true, true);
   }
   {
     StageTimer t(prof ? &prof->kick : nullptr);
@@ -897,7 +897,7 @@ std::size_t memoryBytes(const State& s, const Workspace& w) {
   b += cap(s.wallPairs.i) + cap(s.wallPairs.seg) + cap(s.wallPairs.xiT) + cap(s.wallPairs.mR);
   b += cap(w.refX) + cap(w.refY) + cap(w.cellStart) + cap(w.cellItems) + cap(w.cellOf) + cap(w.pairStart) + cap(w.wallStart);
   b += cap(w.slabStart) + cap(w.slabOf) + cap(w.cross) + cap(w.crossStart) + cap(w.inStart) + cap(w.incoming) + cap(w.pfx) + cap(w.pfy) + cap(w.ptqi) + cap(w.ptqj) + cap(w.touch);
-  b += cap(w.wfx) + cap(w.wfy) + cap(w.wtq) + cap(w.wcx) + cap(w.wcy) + cap(w.wtouch) + cap(w.wovr) + cap(w.coordination);
+  b += cap(w.wfx) + cap(w.wfy) + cap(w.wtq) + cap(w.wcx) + cap(w.wcy) + cap(w.wtouch) + cap(w.coordination);
   b += cap(w.chunkA) + cap(w.chunkB) + cap(w.chunkC) + cap(w.tmpI) + cap(w.tmpJ);
   return b;
 }

@@ -30,7 +30,6 @@ struct Workspace {
   // Per-wall-pair results (force on the particle, contact point in the world).
   std::vector<double> wfx, wfy, wtq, wcx, wcy, wmr;
   std::vector<std::uint8_t> wtouch;
-  std::vector<double> wovr;
   // Segments in the world frame at the current pose.
   std::vector<Vec2> segA, segB;
   // Fixed-size chunk partial sums (thread-count independent reductions).
@@ -42,6 +41,7 @@ struct Workspace {
   std::uint32_t maxOverlapI = 0, maxOverlapJ = 0;
   std::uint32_t contacts = 0, wallContacts = 0;
   double maxSpeed2 = 0.0;
+  bool nonFinite = false;
   std::uint32_t escaped = 0, firstEscaped = 0;
   std::uint64_t rebuilds = 0, sorts = 0;
   // Scratch for the rebuild.
