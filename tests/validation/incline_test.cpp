@@ -24,16 +24,8 @@ constexpr double kD = 0.01;  // m, disc diameter
 constexpr double kR = 0.5 * kD;
 constexpr double kG = 9.81;
 
-struct Incline {
-  std::shared_ptr<const Model> model;
-  State state;
-  WorkspacePtr ws;
-  StepInputs in;
+struct Incline : bv::SingleRun {
   double mass = 0.0;
-  void run(double seconds) {
-    const double t1 = state.time + seconds;
-    while (state.time < t1 - 0.5 * model->dt) step(*model, state, *ws, in);
-  }
 };
 
 // Soft-ish material (E = 1e7 Pa: static overlap 0.15 % of d), e = 0.5 to damp the start-up

@@ -23,16 +23,8 @@ constexpr double kD = 0.01;  // m
 constexpr double kR = 0.5 * kD;
 constexpr double kG = 9.81;
 
-struct Slope {
-  std::shared_ptr<const Model> model;
-  State state;
-  WorkspacePtr ws;
-  StepInputs in;
+struct Slope : bv::SingleRun {
   double theta = 0.0;
-  void run(double seconds) {
-    const double t1 = state.time + seconds;
-    while (state.time < t1 - 0.5 * model->dt) step(*model, state, *ws, in);
-  }
 };
 
 // E = 1e7 Pa (static overlap xi/r = 1.4e-3), e = 0.5, mu = 1, automatic dt at 0.1 m/s.

@@ -183,4 +183,17 @@ inline double fitSlope(const std::vector<double>& x, const std::vector<double>& 
   return (n * sxy - sx * sy) / d;
 }
 
+// One compiled model with its state and workspace, stepped with fixed inputs: the
+// single-particle tests (incline, rolling) share it.
+struct SingleRun {
+  std::shared_ptr<const core::Model> model;
+  core::State state;
+  core::WorkspacePtr ws;
+  core::StepInputs in;
+  void run(double seconds) {
+    const double t1 = state.time + seconds;
+    while (state.time < t1 - 0.5 * model->dt) core::step(*model, state, *ws, in);
+  }
+};
+
 }  // namespace bulkshift::validation
