@@ -38,5 +38,7 @@ void definePour(CommandOptions& opts);
 int runPour(const po::variables_map& vm);
 void defineBench(CommandOptions& opts);
 int runBench(const po::variables_map& vm);
+void defineTilt(CommandOptions& opts);
+int runTilt(const po::variables_map& vm);
 
 }  // namespace bulkshift::cli

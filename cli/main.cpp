@@ -30,6 +30,14 @@ constexpr Command kCommands[] = {
      "checkpoint.bin, frames/ (VTK) with pour.pvd, pour.csv and summary.json. Ctrl-C stops the run\n"
      "after the current step and keeps what finished.",
      definePour, runPour},
+    {"tilt", "the virtual IMSBC tilting-box test: heap-formation angle and angle of repose",
+     "tilt CASE.json --out DIR [options]",
+     "Fills the case's container (struck off level), tilts it about its pivot by the case's \"tilt\"\n"
+     "protocol (a constant rate, IMSBC 0.3 deg/s, or step-and-relax) and finds the heap-formation\n"
+     "angle, the angle of repose (bulk sliding) and the surface angle after failure, over N seeds.\n"
+     "Writes into DIR: result.json, curves_seed<S>.csv, profile_seed<S>.csv, com.svg and\n"
+     "snapshot_heap|repose_seed<S>.svg. See docs/tilting-test.md. Ctrl-C keeps the finished seeds.",
+     defineTilt, runTilt},
     {"bench", "the anchor benchmark: particle-steps per second on a settled bed",
      "bench [options]",
      "Builds (or reads) a settled bed of N particles and times gravity tilting at 0.3 deg/s.",

@@ -1028,6 +1028,8 @@ CaseSpec parseCase(const nlohmann::json& doc, const std::string& file, const std
   return c;
 }
 
+nlohmann::json loadJsonDocument(const std::string& path) { return loadJsonOrThrow(path); }
+
 CaseSpec loadCase(const std::string& path, const std::vector<std::string>& sets) {
   json doc = loadJsonOrThrow(path);
   applySets(doc, sets, path);

@@ -67,6 +67,7 @@ nlohmann::json PourResult::toJson() const {
           {"settle_time_s", p.settleTime},
           {"steps", p.steps},
           {"removed_by_strike_off", p.removedByStrikeOff},
+          {"fell_out", p.fellOut},
           {"checkpoint", checkpoint}};
 }
 

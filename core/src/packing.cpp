@@ -184,7 +184,29 @@ PackingResult pourAndSettle(const Model& m, const PackingSpec& spec, State& s, W
   in.gravity = m.spec.gravity;
   in.dragTime = spec.dragTime;
   const double t0 = s.time;
-  auto report = [&](double f, const char* stage) { return !progress || progress(f, stage); };
+  // Particles poured above the rim can spill over an open top's edge and fall outside the
+  // container for ever, so the bed would never count as settled: remove those that are
+  // more than a diameter beside or below the interior's bounding box (container frame).
+  auto removeFallen = [&] {
+    std::vector<char> rm(s.size(), 0);
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      const Vec2 q = s.container.toLocal({s.x[k], s.y[k]}, pv);
+      if (q.x() < x0 - dmax || q.x() > x1 + dmax || q.y() < y0 - dmax) {
+        rm[k] = 1;
+        ++count;
+      }
+    }
+    if (count) {
+      s.removeParticles(rm);
+      invalidate(ws);
+      res.fellOut += count;
+    }
+  };
+  auto report = [&](double f, const char* stage) {
+    removeFallen();
+    return !progress || progress(f, stage);
+  };
   auto cancelled = [&] {
     Diagnostics c;
     c.error("", "cancelled");

@@ -122,14 +122,14 @@ TEST(Cli, HelpListsCommands) {
   for (const auto& args : {std::vector<std::string>{"--help"}, {"-h"}, {"help"}}) {
     const Outcome r = s.run(args);
     EXPECT_EQ(r.code, 0);
-    for (const char* cmd : {"collide", "pour", "bench", "help"}) EXPECT_NE(r.out.find("\n  " + std::string(cmd) + " "), std::string::npos) << cmd;
+    for (const char* cmd : {"collide", "pour", "bench", "tilt", "help"}) EXPECT_NE(r.out.find("\n  " + std::string(cmd) + " "), std::string::npos) << cmd;
     EXPECT_TRUE(r.err.empty());
   }
 }
 
 TEST(Cli, CommandHelp) {
   Sandbox s;
-  for (const char* cmd : {"collide", "pour", "bench"}) {
+  for (const char* cmd : {"collide", "pour", "bench", "tilt"}) {
     const Outcome a = s.run({"help", cmd});
     const Outcome b = s.run({cmd, "--help"});
     EXPECT_EQ(a.code, 0);
@@ -287,4 +287,72 @@ TEST(Cli, Bench) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("\nparticle_steps_per_s "), std::string::npos) << r.out;
   EXPECT_NE(slurp(s.dir() / "bench.json").find("particle"), std::string::npos);
+}
+
+// ---- tilt ------------------------------------------------------------------------------
+TEST(Cli, TiltBadInput) {
+  Sandbox s;
+  s.write("t.json", R"({"container": {"type": "tilting_box", "length_m": 0.09, "height_m": 0.03},
+                        "fill": {"height_m": 0.03}, "tilt": {"protocl": "step", "max_angle_deg": 95}})");
+  Outcome r = s.run({"tilt", "t.json", "--out", "o"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err,
+            "bulkshift: error: t.json: /tilt/protocl: unknown key (did you mean \"protocol\"?)\n"
+            "bulkshift: error: t.json: /tilt/max_angle_deg: expected a number in (0, 89], got 95\n");
+  EXPECT_FALSE(fs::exists(s.dir() / "o"));
+  const std::string q = kSource + "/examples/quick-tilt.json";
+  struct Case {
+    std::vector<std::string> args;
+    std::string line;
+  };
+  const std::vector<Case> cases{
+      {{"tilt", q}, "bulkshift: error: the option '--out' is required but missing"},
+      {{"tilt", "--out", "o"}, "bulkshift: error: missing the case file (CASE.json)"},
+      {{"tilt", q, "--out", "o", "--protocol", "fast"},
+       "bulkshift: error: --protocol: expected one of continuous|step, got \"fast\""},
+      {{"tilt", q, "--out", "o", "--rate", "0"}, "bulkshift: error: --rate: expected a number > 0, got 0"},
+      {{"tilt", q, "--out", "o", "--seeds", "0"}, "bulkshift: error: --seeds: expected an integer >= 1, got 0"},
+      {{"tilt", q, "--out", "o", "--threads", "0"}, "bulkshift: error: --threads: expected an integer >= 1, got 0"},
+      {{"tilt", q, "--out", "o", "--set", "/tilt/seeds=0"},
+       "bulkshift: error: " + q + ": /tilt/seeds: expected an integer in [1, 1000], got 0"},
+      {{"tilt", "missing.json", "--out", "o"}, "bulkshift: error: missing.json: cannot open: No such file or directory"},
+  };
+  for (const auto& c : cases) {
+    r = s.run(c.args);
+    std::string joined;
+    for (const auto& a : c.args) joined += a + " ";
+    EXPECT_EQ(r.code, 2) << joined;
+    EXPECT_EQ(r.firstErr(), c.line) << joined;
+    EXPECT_TRUE(r.out.empty()) << joined;
+  }
+}
+
+TEST(Cli, TiltQuickRun) {
+  Sandbox s;
+  const Outcome r = s.run({"tilt", kSource + "/examples/quick-tilt.json", "--out", "out", "--seeds", "1", "--threads",
+                           "1", "--json", "tilt.json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("angle of repose (IMSBC)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("UNVERIFIED"), std::string::npos) << r.out;
+  const std::string j = slurp(s.dir() / "out" / "result.json");
+  for (const char* key : {"\"heap_formation_angle_deg\"", "\"repose_angle_deg\"", "\"surface_angle_after_failure_deg\"",
+                          "\"tilt_rate_deg_per_s\"", "\"protocol\"", "\"criteria\"", "\"material\"", "\"curves\"",
+                          "\"per_seed\"", "\"ci95\"", "\"mean\"", "\"std\""})
+    EXPECT_NE(j.find(key), std::string::npos) << key;
+  EXPECT_EQ(slurp(s.dir() / "tilt.json"), j);
+  EXPECT_TRUE(fs::exists(s.dir() / "out" / "curves_seed1.csv"));
+  EXPECT_TRUE(fs::exists(s.dir() / "out" / "profile_seed1.csv"));
+  EXPECT_EQ(slurp(s.dir() / "out" / "com.svg").rfind("<svg", 0), 0u);
+  EXPECT_TRUE(fs::exists(s.dir() / "out" / "snapshot_heap_seed1.svg"));
+  EXPECT_TRUE(fs::exists(s.dir() / "out" / "snapshot_repose_seed1.svg"));
+  EXPECT_EQ(r.err.find('\r'), std::string::npos);
+  EXPECT_NE(r.err.find("bulkshift: seed 1/1 "), std::string::npos) << r.err;  // the progress lines
+}
+
+TEST(Cli, SigintCancelsTheTilt) {
+  Sandbox s;
+  // The full IMSBC section takes minutes to pour: interrupt it after one second.
+  const Outcome r = s.run({"tilt", kSource + "/examples/imsbc-tilting-box.json", "--out", "out", "--threads", "1"}, 1.0);
+  EXPECT_EQ(r.code, 130) << r.err;
+  EXPECT_NE(r.err.find("bulkshift: cancelled"), std::string::npos) << r.err;
 }

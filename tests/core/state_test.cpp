@@ -162,3 +162,25 @@ TEST(Step, BlowUpNamesTheStepAndParticle) {
     EXPECT_NE(msg.find("particle id"), std::string::npos) << msg;
   }
 }
+
+TEST(Packing, PourToTheRimOfAnOpenBoxSettles) {
+  // The surplus poured above the rim spills over the edges and falls outside: those
+  // particles are removed (and counted) so that the bed can settle.
+  WorldSpec w = smallWorld();
+  w.container = makeBox(0.04, 0.02, true);
+  w.container.wallMaterial = 1;
+  auto m = compile(w);
+  auto ws = makeWorkspace(*m);
+  State s;
+  PackingSpec p;
+  p.fillHeight = 0.02;
+  p.seed = 2;
+  p.maxTime = 5.0;
+  const PackingResult r = pourAndSettle(*m, p, s, *ws);
+  EXPECT_GT(r.particles, 50u);
+  EXPECT_LE(r.bedHeight, 0.02 + m->dMax);
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    EXPECT_GE(s.x[k], -m->dMax);
+    EXPECT_LE(s.x[k], 0.04 + m->dMax);
+  }
+}

@@ -37,6 +37,9 @@ core::MaterialSpec loadMaterialFile(const std::string& path);
 void applySets(nlohmann::json& doc, const std::vector<std::string>& sets, const std::string& file);
 /// Parses a case document; relative material file references resolve against baseDir.
 CaseSpec parseCase(const nlohmann::json& doc, const std::string& file, const std::string& baseDir);
+/// Reads and parses a JSON file (duplicate keys are errors); throws core::InputError with
+/// "<file>: cannot open: ..." or "<file>: invalid JSON at line L, column C: ...".
+nlohmann::json loadJsonDocument(const std::string& path);
 /// Reads, applies the sets, parses; throws core::InputError.
 CaseSpec loadCase(const std::string& path, const std::vector<std::string>& sets = {});
 

@@ -32,6 +32,7 @@ struct PackingResult {
   double settleTime = 0.0;       ///< s simulated
   std::uint64_t steps = 0;
   double removedByStrikeOff = 0; ///< particles removed
+  std::size_t fellOut = 0;       ///< particles that fell out of the container (removed)
 };
 
 /// Progress callback: fraction in [0,1], returns false to cancel.

@@ -1,0 +1,273 @@
+// The tilting test's detection criteria, the surface fit and the statistics over seeds
+// (tilt.hpp, docs/tilting-test.md). Pure functions of the sampled curves: unit-tested on
+// synthetic curves (tests/core/tilt_unit_test.cpp).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "bulkshift/assess/tilt.hpp"
+#include "bulkshift/core/vec.hpp"
+#include "tilt_internal.hpp"
+
+namespace bulkshift::assess {
+
+using core::kRadToDeg;
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string g(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", x);
+  return b;
+}
+
+/// Regularised incomplete beta I_x(a, b) (continued fraction, Lentz).
+double betaCf(double a, double b, double x) {
+  const double tiny = 1e-300;
+  double c = 1.0, d = 1.0 - (a + b) * x / (a + 1.0);
+  if (std::fabs(d) < tiny) d = tiny;
+  d = 1.0 / d;
+  double h = d;
+  for (int m = 1; m <= 300; ++m) {
+    const double m2 = 2.0 * m;
+    double aa = m * (b - m) * x / ((a - 1.0 + m2) * (a + m2));
+    d = 1.0 + aa * d;
+    if (std::fabs(d) < tiny) d = tiny;
+    c = 1.0 + aa / c;
+    if (std::fabs(c) < tiny) c = tiny;
+    d = 1.0 / d;
+    h *= d * c;
+    aa = -(a + m) * (a + b + m) * x / ((a + m2) * (a + 1.0 + m2));
+    d = 1.0 + aa * d;
+    if (std::fabs(d) < tiny) d = tiny;
+    c = 1.0 + aa / c;
+    if (std::fabs(c) < tiny) c = tiny;
+    d = 1.0 / d;
+    const double del = d * c;
+    h *= del;
+    if (std::fabs(del - 1.0) < 1e-15) break;
+  }
+  return h;
+}
+
+double incompleteBeta(double a, double b, double x) {
+  if (x <= 0.0) return 0.0;
+  if (x >= 1.0) return 1.0;
+  const double lbt = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
+  const double bt = std::exp(lbt);
+  if (x < (a + 1.0) / (a + b + 2.0)) return bt * betaCf(a, b, x) / a;
+  return 1.0 - bt * betaCf(b, a, 1.0 - x) / b;
+}
+
+/// P(T <= t) for Student's t with nu degrees of freedom, t >= 0.
+double studentCdf(double t, double nu) { return 1.0 - 0.5 * incompleteBeta(0.5 * nu, 0.5, nu / (nu + t * t)); }
+}  // namespace
+
+double studentT(double confidence, int dof) {
+  if (dof < 1 || !(confidence > 0.0 && confidence < 1.0)) return kNaN;
+  const double target = 0.5 * (1.0 + confidence);
+  double lo = 0.0, hi = 1e4;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (studentCdf(mid, dof) < target) lo = mid;
+    else hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+std::array<double, 4> interiorBounds(const core::Model& m) {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  auto add = [&](const core::Vec2& p) {
+    x0 = std::min(x0, p.x());
+    x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y());
+    y1 = std::max(y1, p.y());
+  };
+  if (m.spec.container.interior.size() >= 3) {
+    for (const auto& p : m.spec.container.interior) add(p);
+  } else {
+    for (const auto& s : m.segments) {
+      add(s.a);
+      add(s.b);
+    }
+  }
+  return {x0, x1, y0, y1};
+}
+
+double fitSurfaceSlope(const std::vector<double>& x, const std::vector<double>& top, double x0, double x1, double y0,
+                       double bedHeight, double dMean) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0, xmin = 1e300, xmax = -1e300;
+  for (std::size_t b = 0; b < x.size() && b < top.size(); ++b) {
+    if (std::isnan(top[b]) || x[b] < x0 + 2.0 * dMean || x[b] > x1 - 2.0 * dMean) continue;
+    if (top[b] - y0 < 0.15 * bedHeight) continue;
+    sx += x[b];
+    sy += top[b];
+    sxx += x[b] * x[b];
+    sxy += x[b] * top[b];
+    n += 1;
+    xmin = std::min(xmin, x[b]);
+    xmax = std::max(xmax, x[b]);
+  }
+  if (n < 3 || xmax - xmin < 0.25 * (x1 - x0)) return kNaN;
+  const double den = n * sxx - sx * sx;
+  if (!(den > 0)) return kNaN;
+  return std::atan((n * sxy - sx * sy) / den);
+}
+
+std::string heapCriterionText(const TiltCriteria& c) {
+  return "heap_formation: first window in which the mass that moved more than " + g(c.moveDisplacement) +
+         " d_mean (box frame) is at least " + g(c.heapLayers) +
+         " surface layer(s) of the bed (heap_layers x d_mean / H of its mass), sustained over " +
+         g(c.sustain * kRadToDeg) + " deg of tilt: mean moved fraction there >= " + g(c.sustainShare) +
+         " x that threshold and a downhill CoM shift >= " + g(c.heapComShift) + " d_mean x d_mean / H";
+}
+
+std::string reposeCriterionText(const TiltCriteria& c) {
+  return "bulk_slide: first window in which at least " + g(c.bulkFraction) + " of the bed's mass moved more than " +
+         g(c.moveDisplacement) + " d_mean (box frame) and the CoM moved downhill by at least " + g(c.bulkComShift) +
+         " x the bed length; the angle is the box-top angle to the horizontal at the end of that window (IMSBC 2.1.2)";
+}
+
+std::string surfaceCriterionText(const TiltCriteria& c) {
+  return "surface_fit_after_failure: least-squares free-surface slope to the horizontal at the first sample " +
+         g(c.afterFailure * kRadToDeg) +
+         " deg past the repose angle (columns 2 d_mean clear of the end walls and at least 0.15 H deep)";
+}
+
+TiltAngles detectAngles(const std::vector<TiltSample>& cv, const TiltCriteria& c, const TiltScales& s,
+                        bool complete) {
+  TiltAngles out;
+  out.heapFormation.criterion = heapCriterionText(c);
+  out.repose.criterion = reposeCriterionText(c);
+  out.surfaceAfterFailure.criterion = surfaceCriterionText(c);
+  const std::size_t n = cv.size();
+  if (n < 2 || !(s.dMean > 0) || !(s.bedHeight > 0) || !(s.bedLength > 0)) return out;
+  const double layer = s.dMean / s.bedHeight;  // mass fraction of one surface layer
+  const double fHeap = c.heapLayers * layer;
+  const double comHeap = c.heapComShift * s.dMean * layer;
+  const double eps = 1e-9;
+  // Heap formation.
+  for (std::size_t k = 1; k < n; ++k) {
+    if (cv[k].movedFraction < fHeap) continue;
+    const double end = cv[k].angle + c.sustain;
+    std::size_t j = k;
+    double sum = 0.0;
+    int cnt = 0;
+    while (j < n && cv[j].angle <= end + eps) {
+      sum += cv[j].movedFraction;
+      ++cnt;
+      ++j;
+    }
+    const bool whole = j < n || cv[n - 1].angle >= end - eps;
+    if (!whole && !complete) break;  // not decidable yet
+    const double shift = -(cv[j - 1].comAlong - cv[k - 1].comAlong);
+    if (sum / cnt >= c.sustainShare * fHeap && shift >= comHeap) {
+      out.heapFormation.found = true;
+      out.heapFormation.angle = cv[k].angle;
+      out.heapFormation.index = k;
+      break;
+    }
+  }
+  // Bulk sliding: the IMSBC angle of repose.
+  for (std::size_t k = 1; k < n; ++k) {
+    const double shift = -(cv[k].comAlong - cv[k - 1].comAlong);
+    if (cv[k].movedFraction >= c.bulkFraction && shift >= c.bulkComShift * s.bedLength) {
+      out.repose.found = true;
+      out.repose.angle = cv[k].angle;
+      out.repose.index = k;
+      break;
+    }
+  }
+  // A bulk slide is also the onset of flow if nothing came first.
+  if (out.repose.found && (!out.heapFormation.found || out.heapFormation.index > out.repose.index)) {
+    out.heapFormation.found = true;
+    out.heapFormation.angle = out.repose.angle;
+    out.heapFormation.index = out.repose.index;
+  }
+  // Surface angle after failure.
+  if (out.repose.found) {
+    const double target = out.repose.angle + c.afterFailure;
+    for (std::size_t k = out.repose.index; k < n; ++k) {
+      if (cv[k].angle + eps < target || std::isnan(cv[k].surfaceAngle)) continue;
+      out.surfaceAfterFailure.found = true;
+      out.surfaceAfterFailure.angle = cv[k].surfaceAngle;
+      out.surfaceAfterFailure.index = k;
+      break;
+    }
+    if (!out.surfaceAfterFailure.found && complete) {
+      for (std::size_t k = n; k-- > out.repose.index + 1;) {
+        if (std::isnan(cv[k].surfaceAngle)) continue;
+        out.surfaceAfterFailure.found = true;
+        out.surfaceAfterFailure.angle = cv[k].surfaceAngle;
+        out.surfaceAfterFailure.index = k;
+        out.surfaceAfterFailure.criterion += " (the run ended earlier: the last sample, " +
+                                             g(cv[k].angle * kRadToDeg) + " deg, was used)";
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+AngleStats angleStats(const std::vector<std::optional<double>>& perSeed, const std::string& criterion) {
+  AngleStats a;
+  a.perSeed = perSeed;
+  a.criterion = criterion;
+  double sum = 0.0;
+  for (const auto& v : perSeed)
+    if (v) {
+      sum += *v;
+      ++a.count;
+    }
+  a.mean = a.count ? sum / a.count : kNaN;
+  a.stdev = a.ci95Half = a.ci95Low = a.ci95High = kNaN;
+  if (a.count >= 2) {
+    double ss = 0.0;
+    for (const auto& v : perSeed)
+      if (v) ss += (*v - a.mean) * (*v - a.mean);
+    a.stdev = std::sqrt(ss / (a.count - 1));
+    a.ci95Half = studentT(0.95, a.count - 1) * a.stdev / std::sqrt(static_cast<double>(a.count));
+    a.ci95Low = a.mean - a.ci95Half;
+    a.ci95High = a.mean + a.ci95Half;
+  }
+  return a;
+}
+
+nlohmann::json AngleStats::toJson() const {
+  auto deg = [](double x) {
+    return std::isfinite(x) ? nlohmann::json(std::round(x * kRadToDeg * 1e9) / 1e9) : nlohmann::json(nullptr);
+  };
+  nlohmann::json per = nlohmann::json::array();
+  for (const auto& v : perSeed) per.push_back(v ? deg(*v) : nlohmann::json(nullptr));
+  nlohmann::json j{{"mean", deg(mean)},
+                   {"std", deg(stdev)},
+                   {"ci95", std::isfinite(ci95Low) ? nlohmann::json::array({deg(ci95Low), deg(ci95High)})
+                                                   : nlohmann::json(nullptr)},
+                   {"ci95_half_width", deg(ci95Half)},
+                   {"per_seed", per},
+                   {"found", count},
+                   {"seeds", perSeed.size()},
+                   {"criterion", criterion}};
+  j["mean_to_half_degree"] =
+      std::isfinite(mean) ? nlohmann::json(std::round(2.0 * mean * kRadToDeg) / 2.0) : nlohmann::json(nullptr);
+  return j;
+}
+
+void summarizeTilt(TiltResult& r) {
+  std::vector<std::optional<double>> h, a, sa;
+  for (const auto& s : r.seeds) {
+    h.push_back(s.angles.heapFormation.found ? std::optional<double>(s.angles.heapFormation.angle) : std::nullopt);
+    a.push_back(s.angles.repose.found ? std::optional<double>(s.angles.repose.angle) : std::nullopt);
+    sa.push_back(s.angles.surfaceAfterFailure.found ? std::optional<double>(s.angles.surfaceAfterFailure.angle)
+                                                    : std::nullopt);
+  }
+  r.heapFormation = angleStats(h, heapCriterionText(r.criteria));
+  r.repose = angleStats(a, reposeCriterionText(r.criteria));
+  r.surfaceAfterFailure = angleStats(sa, surfaceCriterionText(r.criteria));
+}
+
+std::string protocolName(TiltProtocolKind k) { return k == TiltProtocolKind::Continuous ? "continuous" : "step"; }
+
+}  // namespace bulkshift::assess

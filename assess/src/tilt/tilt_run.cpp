@@ -1,0 +1,527 @@
+// The virtual tilting-box test: fill, tilt (continuous or step-and-relax), sample the
+// observables in the box frame, detect the angles, repeat over seeds (tilt.hpp).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "bulkshift/assess/tilt.hpp"
+#include "bulkshift/core/output.hpp"
+#include "bulkshift/core/packing.hpp"
+#include "bulkshift/core/step.hpp"
+#include "tilt_internal.hpp"
+
+namespace bulkshift::assess {
+
+namespace fs = std::filesystem;
+using namespace bulkshift::core;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string fmtDeg(double rad) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", rad * kRadToDeg);
+  return b;
+}
+
+/// Box-frame transform of a pose with its sine and cosine computed once.
+struct Frame {
+  double c = 1.0, s = 0.0;
+  Vec2 pivot{0, 0}, pivotWorld{0, 0};
+  double omega = 0.0;
+  Frame(const ContainerPose& p, const Vec2& pv)
+      : c(std::cos(p.angle)), s(std::sin(p.angle)), pivot(pv), pivotWorld(p.pivotWorld), omega(p.angularVelocity) {}
+  Vec2 toLocal(double x, double y) const {
+    const double dx = x - pivotWorld.x(), dy = y - pivotWorld.y();
+    return {pivot.x() + c * dx + s * dy, pivot.y() - s * dx + c * dy};
+  }
+  Vec2 toWorld(double qx, double qy) const {
+    const double dx = qx - pivot.x(), dy = qy - pivot.y();
+    return {pivotWorld.x() + c * dx - s * dy, pivotWorld.y() + s * dx + c * dy};
+  }
+};
+
+class SeedRun {
+ public:
+  SeedRun(const Model& m, const Model& pourModel, const TiltRequest& req, std::uint64_t seed, std::size_t seedIndex,
+          ProgressSink& progress, const CancelToken& cancel)
+      : m_(m), pourModel_(pourModel), req_(req), p_(req.protocol), c_(req.criteria), seedIndex_(seedIndex), progress_(progress),
+        cancel_(cancel), ws_(makeWorkspace(pourModel)) {
+    out_.seed = seed;
+  }
+
+  TiltSeedResult run() {
+    const auto t0 = std::chrono::steady_clock::now();
+    fill();
+    setup();
+    if (p_.kind == TiltProtocolKind::Continuous) runContinuous();
+    else runSteps();
+    finish();
+    out_.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out_.steps = s_.stepIndex;
+    return std::move(out_);
+  }
+
+ private:
+  const Model& m_;
+  const Model& pourModel_;  // m_ with a collar above the rim (see pourWorld)
+  const TiltRequest& req_;
+  const TiltProtocol& p_;
+  const TiltCriteria& c_;
+  std::size_t seedIndex_;
+  ProgressSink& progress_;
+  const CancelToken& cancel_;
+  State s_;
+  WorkspacePtr ws_;
+  TiltSeedResult out_;
+
+  // geometry and scales
+  double x0_ = 0, x1_ = 0, y0_ = 0, y1_ = 0;
+  Vec2 pivot_{0, 0};
+  Vec2 g0_{0, -9.81};
+  double gMag_ = 9.81;
+  double mass0_ = 0, mMean_ = 0, keScale_ = 0;  // keScale = m_mean g d_mean
+  Vec2 com0_{0, 0};
+  // per id
+  std::vector<double> massById_, inertiaById_, refX_, refY_, keMax_;
+  std::vector<char> present_;
+  // removed (spilled) material, frozen where it left
+  double removedMass_ = 0, removedMx_ = 0, removedMy_ = 0, removedInWindow_ = 0;
+  // window state
+  double windowKeMax_ = 0;
+  double angle_ = 0;             // current tilt, rad
+  double tiltStart_ = 0;         // s
+  int probeEvery_ = 1;
+  std::size_t bins_ = 0;
+  std::deque<std::pair<std::size_t, TiltSnapshot>> ring_;
+  std::size_t ringSize_ = 8;
+  bool reposeConfirmed_ = false;
+  double reposeAngle_ = 0;
+  int framesWritten_ = 0;
+  std::unique_ptr<PvdSeries> pvd_, pvdWalls_;
+
+  StepInputs inputs(double angle, double omega, bool gravityDrive) const {
+    StepInputs in;
+    if (gravityDrive) {
+      in.pose = s_.container;
+      in.gravity = rotate(g0_, -angle);
+    } else {
+      in.pose = s_.container;
+      in.pose.angle = angle;
+      in.pose.angularVelocity = omega;
+      in.gravity = g0_;
+    }
+    return in;
+  }
+
+  void report(double local, const std::string& stage) {
+    const double n = static_cast<double>(req_.seeds.size());
+    progress_.progress((static_cast<double>(seedIndex_) + std::clamp(local, 0.0, 1.0)) / n,
+                       "seed " + std::to_string(seedIndex_ + 1) + "/" + std::to_string(req_.seeds.size()) + " " + stage);
+  }
+
+  void checkCancel() const {
+    if (cancel_.cancelled()) throw Cancelled{};
+  }
+
+  void fill() {
+    PackingSpec ps = req_.base.packing;
+    ps.seed = out_.seed;
+    PackingResult pr;
+    try {
+      pr = pourAndSettle(pourModel_, ps, s_, *ws_, {}, [&](double f, const char* stage) {
+        report(0.1 * f, stage);
+        return !cancel_.cancelled();
+      });
+    } catch (const RunError&) {
+      if (cancel_.cancelled()) throw Cancelled{};
+      throw;
+    }
+    // Continue with the real container: same segments first (the collar was appended), so
+    // the wall contact history carries over; a fresh workspace rebuilds the lists.
+    ws_ = makeWorkspace(m_);
+    s_.forcesValid = false;
+    out_.particles = pr.particles;
+    out_.mass = pr.mass;
+    out_.packingFraction = pr.packingFraction;
+    out_.scales.bedHeight = pr.bedHeight;
+  }
+
+  void setup() {
+    const auto box = interiorBounds(m_);
+    x0_ = box[0];
+    x1_ = box[1];
+    y0_ = box[2];
+    y1_ = box[3];
+    pivot_ = m_.spec.container.pivot;
+    g0_ = m_.spec.gravity;
+    gMag_ = g0_.norm();
+    out_.scales.dMean = m_.dMean;
+    out_.scales.bedLength = x1_ - x0_;
+    out_.scales.gravity = gMag_;
+    if (!(out_.scales.bedHeight > 0.0)) out_.scales.bedHeight = y1_ - y0_;
+    const std::size_t n = s_.size();
+    mass0_ = totalMass(s_);
+    mMean_ = n ? mass0_ / static_cast<double>(n) : 0.0;
+    keScale_ = mMean_ * gMag_ * m_.dMean;
+    const std::size_t ids = s_.nextId;
+    massById_.assign(ids, 0.0);
+    inertiaById_.assign(ids, 0.0);
+    refX_.assign(ids, 0.0);
+    refY_.assign(ids, 0.0);
+    keMax_.assign(ids, 0.0);
+    present_.assign(ids, 0);
+    const Frame f(s_.container, pivot_);
+    Vec2 mq{0, 0};
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto id = s_.id[k];
+      massById_[id] = 1.0 / s_.invMass[k];
+      inertiaById_[id] = 1.0 / s_.invInertia[k];
+      present_[id] = 1;
+      const Vec2 q = f.toLocal(s_.x[k], s_.y[k]);
+      refX_[id] = q.x();
+      refY_[id] = q.y();
+      mq += massById_[id] * q;
+    }
+    com0_ = mass0_ > 0 ? Vec2(mq / mass0_) : mq;
+    // Probe (KE, spill) about every 0.1 sqrt(d/g) of simulated time.
+    const double probeTime = 0.1 * std::sqrt(m_.dMean / gMag_);
+    probeEvery_ = std::max(1, static_cast<int>(std::lround(probeTime / m_.dt)));
+    bins_ = static_cast<std::size_t>(std::max(4.0, std::floor((x1_ - x0_) / (1.5 * m_.dMean))));
+    out_.profileX.resize(bins_);
+    for (std::size_t b = 0; b < bins_; ++b)
+      out_.profileX[b] = x0_ + (static_cast<double>(b) + 0.5) * (x1_ - x0_) / static_cast<double>(bins_);
+    const double window = p_.kind == TiltProtocolKind::Continuous ? p_.sampleAngle : p_.stepAngle;
+    ringSize_ = static_cast<std::size_t>(std::ceil(c_.sustain / window)) + 4;
+    resetEnergyLedger(m_, s_, *ws_);
+    tiltStart_ = s_.time;
+    if (!req_.outDir.empty() && req_.output.vtkFrames > 0) {
+      fs::create_directories(fs::path(req_.outDir) / "frames");
+      const std::string stem = "tilt_seed" + std::to_string(out_.seed);
+      pvd_ = std::make_unique<PvdSeries>((fs::path(req_.outDir) / (stem + ".pvd")).string());
+      pvdWalls_ = std::make_unique<PvdSeries>((fs::path(req_.outDir) / (stem + "_walls.pvd")).string());
+    }
+    // The sample at zero tilt.
+    windowKeMax_ = meanKeRel() / keScale_;
+    sample(0.0, true);
+  }
+
+  double meanKeRel() const {
+    const Frame f(s_.container, pivot_);
+    double e = 0.0;
+    for (std::size_t k = 0; k < s_.size(); ++k) {
+      const double vx = s_.vx[k] + f.omega * (s_.y[k] - f.pivotWorld.y());
+      const double vy = s_.vy[k] - f.omega * (s_.x[k] - f.pivotWorld.x());
+      const double w = s_.omega[k] - f.omega;
+      e += 0.5 * ((vx * vx + vy * vy) / s_.invMass[k] + w * w / s_.invInertia[k]);
+    }
+    return s_.size() ? e / static_cast<double>(s_.size()) : 0.0;
+  }
+
+  /// Kinetic energy relative to the box per particle, tracked into the window maxima;
+  /// particles clear of the walls (outside the interior by a diameter) are removed as
+  /// spilled. Returns the mean KE per particle / (m_mean g d_mean).
+  double probe() {
+    const Frame f(s_.container, pivot_);
+    const std::size_t n = s_.size();
+    double e = 0.0;
+    std::vector<char> rm;
+    const double margin = m_.dMax;
+    const double far2 = std::pow(1.5 * m_.wallRadius, 2);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double vx = s_.vx[k] + f.omega * (s_.y[k] - f.pivotWorld.y());
+      const double vy = s_.vy[k] - f.omega * (s_.x[k] - f.pivotWorld.x());
+      const double w = s_.omega[k] - f.omega;
+      const double ek = 0.5 * ((vx * vx + vy * vy) / s_.invMass[k] + w * w / s_.invInertia[k]);
+      e += ek;
+      const auto id = s_.id[k];
+      keMax_[id] = std::max(keMax_[id], ek / (massById_[id] * gMag_ * m_.dMean));
+      const Vec2 q = f.toLocal(s_.x[k], s_.y[k]);
+      const double dxw = s_.x[k] - f.pivotWorld.x(), dyw = s_.y[k] - f.pivotWorld.y();
+      if (q.x() < x0_ - margin || q.x() > x1_ + margin || q.y() < y0_ - margin || dxw * dxw + dyw * dyw > far2) {
+        if (rm.empty()) rm.assign(n, 0);
+        rm[k] = 1;
+        removedMass_ += massById_[id];
+        removedInWindow_ += massById_[id];
+        removedMx_ += massById_[id] * q.x();
+        removedMy_ += massById_[id] * q.y();
+        present_[id] = 0;
+      }
+    }
+    if (!rm.empty()) {
+      s_.removeParticles(rm);
+      invalidate(*ws_);
+    }
+    const double rel = n ? e / static_cast<double>(n) / keScale_ : 0.0;
+    windowKeMax_ = std::max(windowKeMax_, rel);
+    checkCancel();
+    return rel;
+  }
+
+  void sample(double hold, bool settled) {
+    const Frame f(s_.container, pivot_);
+    const std::size_t n = s_.size();
+    TiltSample t;
+    t.angle = angle_;
+    t.time = s_.time - tiltStart_;
+    Vec2 mq{removedMx_, removedMy_};
+    double moved = removedInWindow_, inMotion = 0.0, ke = 0.0;
+    const double dMove = c_.moveDisplacement * m_.dMean;
+    const double vMotion = c_.motionSpeed * std::sqrt(gMag_ * m_.dMean);
+    TiltSnapshot snap;
+    snap.angle = angle_;
+    snap.x.reserve(n);
+    snap.y.reserve(n);
+    snap.r.reserve(n);
+    snap.ke.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto id = s_.id[k];
+      const double mk = massById_[id];
+      const Vec2 q = f.toLocal(s_.x[k], s_.y[k]);
+      mq += mk * q;
+      const double dx = q.x() - refX_[id], dy = q.y() - refY_[id];
+      if (dx * dx + dy * dy > dMove * dMove) moved += mk;
+      const double vx = s_.vx[k] + f.omega * (s_.y[k] - f.pivotWorld.y());
+      const double vy = s_.vy[k] - f.omega * (s_.x[k] - f.pivotWorld.x());
+      const double w = s_.omega[k] - f.omega;
+      if (vx * vx + vy * vy > vMotion * vMotion) inMotion += mk;
+      ke += 0.5 * (mk * (vx * vx + vy * vy) + inertiaById_[id] * w * w);
+      snap.x.push_back(static_cast<float>(q.x()));
+      snap.y.push_back(static_cast<float>(q.y()));
+      snap.r.push_back(static_cast<float>(s_.radius[k]));
+      snap.ke.push_back(static_cast<float>(keMax_[id]));
+      refX_[id] = q.x();
+      refY_[id] = q.y();
+      keMax_[id] = 0.0;
+    }
+    const Vec2 com = mass0_ > 0 ? Vec2(mq / mass0_) : mq;
+    t.comAlong = com.x() - com0_.x();
+    t.comNormal = com.y() - com0_.y();
+    t.kineticEnergy = ke;
+    t.keMaxWindow = windowKeMax_;
+    t.movedFraction = mass0_ > 0 ? moved / mass0_ : 0.0;
+    t.inMotionFraction = mass0_ > 0 ? inMotion / mass0_ : 0.0;
+    const auto prof = surfaceProfile(m_, s_, static_cast<int>(bins_));
+    t.surfaceSlope = fitSurfaceSlope(out_.profileX, prof, x0_, x1_, y0_, out_.scales.bedHeight, m_.dMean);
+    t.surfaceAngle = std::isnan(t.surfaceSlope) ? kNaN : angle_ + t.surfaceSlope;
+    t.spilledMass = removedMass_;
+    t.spilledFraction = mass0_ > 0 ? removedMass_ / mass0_ : 0.0;
+    t.particles = n;
+    t.hold = hold;
+    t.settled = settled;
+    out_.curve.push_back(t);
+    out_.profiles.push_back(prof);
+    ring_.emplace_back(out_.curve.size() - 1, std::move(snap));
+    while (ring_.size() > ringSize_) ring_.pop_front();
+    removedInWindow_ = 0.0;
+    windowKeMax_ = 0.0;
+    // Online detection: keep the snapshots at the critical angles, stop after failure.
+    const TiltAngles a = detectAngles(out_.curve, c_, out_.scales, false);
+    grabSnapshots(a);
+    if (a.repose.found && !reposeConfirmed_) {
+      reposeConfirmed_ = true;
+      reposeAngle_ = a.repose.angle;
+    }
+    maybeFrame();
+  }
+
+  void grabSnapshots(const TiltAngles& a) {
+    auto grab = [&](const AngleEstimate& e, std::optional<TiltSnapshot>& slot) {
+      if (!e.found || !req_.output.snapshots) return;
+      if (slot && std::fabs(slot->angle - e.angle) < 1e-12) return;
+      for (const auto& [idx, snap] : ring_)
+        if (idx == e.index) slot = snap;
+    };
+    grab(a.heapFormation, out_.heapSnapshot);
+    grab(a.repose, out_.reposeSnapshot);
+  }
+
+  void maybeFrame() {
+    if (!pvd_) return;
+    const double every = p_.maxAngle / req_.output.vtkFrames;
+    if (angle_ + 1e-12 < framesWritten_ * every) return;
+    const std::string name = "tilt_seed" + std::to_string(out_.seed) + "_" + std::to_string(framesWritten_++) + ".vtp";
+    const fs::path dir = fs::path(req_.outDir) / "frames";
+    if (p_.kind == TiltProtocolKind::StepRelax) {
+      // Gravity turns in the box frame: show the box tilted in the world instead.
+      State shown = s_;
+      const Frame f(s_.container, pivot_);
+      ContainerPose pose = s_.container;
+      pose.angle = angle_;
+      const Frame g(pose, pivot_);
+      for (std::size_t k = 0; k < shown.size(); ++k) {
+        const Vec2 q = f.toLocal(s_.x[k], s_.y[k]);
+        const Vec2 w = g.toWorld(q.x(), q.y());
+        shown.x[k] = w.x();
+        shown.y[k] = w.y();
+      }
+      writeParticlesVtp((dir / name).string(), shown, nullptr);
+      writeWallsVtp((dir / ("walls_" + name)).string(), m_, pose);
+    } else {
+      const auto& z = coordination(*ws_);  // empty before the first step
+      writeParticlesVtp((dir / name).string(), s_, z.size() == s_.size() ? &z : nullptr);
+      writeWallsVtp((dir / ("walls_" + name)).string(), m_, s_.container);
+    }
+    // The series' "time" is the tilt angle in degrees.
+    pvd_->add(angle_ * kRadToDeg, "frames/" + name);
+    pvdWalls_->add(angle_ * kRadToDeg, "frames/walls_" + name);
+  }
+
+  bool done() const {
+    if (angle_ >= p_.maxAngle - 1e-12) return true;
+    return reposeConfirmed_ && p_.stopAfterFailure >= 0.0 && angle_ >= reposeAngle_ + p_.stopAfterFailure - 1e-12;
+  }
+
+  // ---- continuous: walls turning at the rate, in the inertial frame ----
+  void runContinuous() {
+    const double rate = p_.rate;
+    const double su = p_.spinUpAngle;
+    const double alpha = su > 0.0 ? rate * rate / (2.0 * su) : 0.0;
+    const double tsu = su > 0.0 ? rate / alpha : 0.0;
+    auto angleAt = [&](double t) { return t < tsu ? 0.5 * alpha * t * t : su + rate * (t - tsu); };
+    auto omegaAt = [&](double t) { return t < tsu ? alpha * t : rate; };
+    std::size_t k = 1;
+    std::uint64_t n = 0;
+    for (;;) {
+      const double t = s_.time + m_.dt - tiltStart_;
+      const double th = std::min(angleAt(t), p_.maxAngle);
+      step(m_, s_, *ws_, inputs(th, th < p_.maxAngle ? omegaAt(t) : 0.0, false));
+      angle_ = th;
+      ++n;
+      const bool sampleNow = angle_ >= std::min(static_cast<double>(k) * p_.sampleAngle, p_.maxAngle) - 1e-12;
+      if (n % probeEvery_ == 0 || sampleNow) probe();
+      if (sampleNow) {
+        sample(0.0, true);
+        ++k;
+        report(0.1 + 0.9 * angle_ / p_.maxAngle, "tilt " + fmtDeg(angle_) + " deg");
+        if (done()) break;
+      }
+    }
+    out_.stoppedEarly = angle_ < p_.maxAngle - 1e-12;
+  }
+
+  // ---- step-and-relax: gravity turned by a step in the box frame, then held ----
+  void runSteps() {
+    for (std::size_t k = 1;; ++k) {
+      const double from = angle_;
+      const double to = std::min(static_cast<double>(k) * p_.stepAngle, p_.maxAngle);
+      const double turnTime = (to - from) / p_.stepRate;
+      const double t0 = s_.time;
+      std::uint64_t n = 0;
+      for (;;) {
+        const double tt = s_.time + m_.dt - t0;
+        const double th = tt >= turnTime ? to : from + (to - from) * tt / turnTime;
+        step(m_, s_, *ws_, inputs(th, 0.0, true));
+        angle_ = th;
+        ++n;
+        if (n % probeEvery_ == 0) probe();
+        if (tt >= turnTime) break;
+      }
+      angle_ = to;
+      const double h0 = s_.time;
+      bool settled = false;
+      for (n = 0;; ++n) {
+        step(m_, s_, *ws_, inputs(to, 0.0, true));
+        if ((n + 1) % probeEvery_ == 0) {
+          const double rel = probe();
+          const double held = s_.time - h0;
+          if (held >= p_.minHold && rel < p_.holdKeThreshold) {
+            settled = true;
+            break;
+          }
+          if (held >= p_.maxHold) break;
+        }
+      }
+      probe();
+      sample(s_.time - h0, settled);
+      report(0.1 + 0.9 * angle_ / p_.maxAngle, "step " + fmtDeg(angle_) + " deg");
+      if (done()) break;
+    }
+    out_.stoppedEarly = angle_ < p_.maxAngle - 1e-12;
+  }
+
+  void finish() {
+    out_.angles = detectAngles(out_.curve, c_, out_.scales, true);
+    grabSnapshots(out_.angles);
+  }
+};
+
+/// The world for the pour: the container with a collar, two vertical walls continuing the
+/// interior's sides above its top by half its height, appended after the real walls. The
+/// IMSBC fill is struck off level with the rim; without the collar the surplus poured above
+/// the rim would spill over the edges and fall for ever (and the pour never settles).
+WorldSpec pourWorld(const WorldSpec& w, const Model& real) {
+  WorldSpec p = w;
+  const auto b = interiorBounds(real);
+  const double up = 0.5 * (b[3] - b[2]);
+  p.container.walls.push_back(Polyline{{{b[0], b[3]}, {b[0], b[3] + up}}, false, "pour collar left"});
+  p.container.walls.push_back(Polyline{{{b[1], b[3]}, {b[1], b[3] + up}}, false, "pour collar right"});
+  if (p.container.interior.empty())
+    p.container.interior = {{b[0], b[2]}, {b[1], b[2]}, {b[1], b[3]}, {b[0], b[3]}};
+  return p;
+}
+
+void validate(const TiltRequest& r) {
+  Diagnostics d;
+  const auto& p = r.protocol;
+  auto pos = [&](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v)) d.error(name, "expected a number > 0, got " + std::to_string(v));
+  };
+  pos(p.maxAngle, "/tilt/max_angle_deg");
+  if (p.maxAngle >= kPi / 2.0) d.error("/tilt/max_angle_deg", "expected an angle < 90 deg");
+  if (p.kind == TiltProtocolKind::Continuous) {
+    pos(p.rate, "/tilt/rate_deg_per_s");
+    pos(p.sampleAngle, "/tilt/sample_deg");
+  } else {
+    pos(p.stepAngle, "/tilt/step_deg");
+    pos(p.stepRate, "/tilt/step_rate_deg_per_s");
+    pos(p.maxHold, "/tilt/max_hold_s");
+  }
+  if (r.seeds.empty()) d.error("/tilt/seeds", "expected at least one seed");
+  if (d.hasErrors()) throw InputError(d);
+}
+
+}  // namespace
+
+TiltResult runTilt(const TiltRequest& req, ProgressSink& progress, const CancelToken& cancel) {
+  validate(req);
+  Diagnostics warn;
+  const auto model = compile(req.base.world, &warn);
+  const auto pourModel = compile(pourWorld(req.base.world, *model));
+  TiltResult r;
+  r.protocol = req.protocol;
+  r.criteria = req.criteria;
+  r.material = req.base.world.materials.at(0);
+  r.wallMaterial = req.base.world.materials.size() > 1 ? req.base.world.materials[1] : r.material;
+  r.caseFile = req.base.source;
+  r.caseDocument = req.base.document;
+  r.timeStep = model->dt;
+  for (const auto& sg : model->segments) r.wallSegments.push_back({sg.a.x(), sg.a.y(), sg.b.x(), sg.b.y()});
+  for (const auto& w : warn.items) r.warnings.push_back(w.path + ": " + w.message);
+  if (!req.outDir.empty()) fs::create_directories(req.outDir);
+  for (std::size_t k = 0; k < req.seeds.size(); ++k) {
+    try {
+      SeedRun run(*model, *pourModel, req, req.seeds[k], k, progress, cancel);
+      r.seeds.push_back(run.run());
+    } catch (const Cancelled&) {
+      if (!req.outDir.empty() && !r.seeds.empty()) {
+        r.complete = false;
+        summarizeTilt(r);
+        writeTiltOutputs(r, req.outDir);
+      }
+      throw;
+    }
+  }
+  summarizeTilt(r);
+  if (!req.outDir.empty()) writeTiltOutputs(r, req.outDir);
+  progress.progress(1.0, "done");
+  return r;
+}
+
+}  // namespace bulkshift::assess

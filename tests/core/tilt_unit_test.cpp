@@ -1,0 +1,203 @@
+// The tilting test's pure parts (assess/tilt.hpp): the detection criteria on synthetic
+// curves, the statistics over seeds, the result's JSON keys, tilt-case parsing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "bulkshift/assess/tilt.hpp"
+#include "bulkshift/core/diagnostics.hpp"
+#include "bulkshift/core/vec.hpp"
+
+using namespace bulkshift;
+using assess::TiltSample;
+using core::kDegToRad;
+
+namespace {
+
+assess::TiltScales scales() {
+  assess::TiltScales s;
+  s.dMean = 0.003;
+  s.bedHeight = 0.03;   // one surface layer = 10 % of the bed
+  s.bedLength = 0.09;
+  return s;
+}
+
+/// A synthetic curve sampled every 0.5 deg up to 50 deg: still, then surface flow from
+/// `heap` deg on (moved fraction `flow` per window, CoM drifting downhill), then a bulk
+/// slide at `slide` deg (40 % moved, CoM jump of 0.01 L), `noise` added to the moved fraction.
+std::vector<TiltSample> curve(double heap, double slide, double flow = 0.15, double noiseAt = -1.0) {
+  std::vector<TiltSample> c;
+  double com = 0.0;
+  for (int k = 0; k <= 100; ++k) {
+    TiltSample t;
+    t.angle = 0.5 * k * kDegToRad;
+    const double deg = 0.5 * k;
+    if (deg >= heap && deg < slide) {
+      t.movedFraction = flow;
+      com -= 2e-4;
+    }
+    if (std::fabs(deg - slide) < 1e-9) {
+      t.movedFraction = 0.4;
+      com -= 0.01 * 0.09;
+    }
+    if (std::fabs(deg - noiseAt) < 1e-9) t.movedFraction = 0.12;  // one noisy window, no CoM motion
+    t.comAlong = com;
+    t.surfaceAngle = deg > slide ? (slide - 8.0) * kDegToRad : t.angle;
+    c.push_back(t);
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(TiltCriteria, FindsHeapAndReposeOnASyntheticCurve) {
+  const assess::TiltCriteria c;
+  const auto a = assess::detectAngles(curve(25.0, 42.0), c, scales());
+  ASSERT_TRUE(a.heapFormation.found);
+  ASSERT_TRUE(a.repose.found);
+  EXPECT_NEAR(a.heapFormation.angle / kDegToRad, 25.0, 1e-9);
+  EXPECT_NEAR(a.repose.angle / kDegToRad, 42.0, 1e-9);
+  ASSERT_TRUE(a.surfaceAfterFailure.found);
+  EXPECT_NEAR(a.surfaceAfterFailure.angle / kDegToRad, 34.0, 1e-9);  // 2 deg past: slide - 8
+  EXPECT_NE(a.heapFormation.criterion.find("heap_formation"), std::string::npos);
+  EXPECT_NE(a.repose.criterion.find("bulk_slide"), std::string::npos);
+  EXPECT_NE(a.surfaceAfterFailure.criterion.find("surface_fit_after_failure"), std::string::npos);
+}
+
+TEST(TiltCriteria, OneNoisyWindowIsNotHeapFormation) {
+  const assess::TiltCriteria c;
+  const auto a = assess::detectAngles(curve(25.0, 42.0, 0.15, 10.0), c, scales());
+  ASSERT_TRUE(a.heapFormation.found);
+  EXPECT_NEAR(a.heapFormation.angle / kDegToRad, 25.0, 1e-9);  // not 10: not sustained, no CoM motion
+}
+
+TEST(TiltCriteria, ThresholdsAreRelativeToTheBed) {
+  // The same curve on a bed twice as deep: one surface layer is half the fraction, so a
+  // flow of 0.07 is surface flow there but not in the shallower bed.
+  const assess::TiltCriteria c;
+  auto s = scales();
+  auto shallow = assess::detectAngles(curve(25.0, 42.0, 0.07), c, s);
+  EXPECT_NEAR(shallow.heapFormation.angle / kDegToRad, 42.0, 1e-9);  // only the slide
+  s.bedHeight *= 2.0;
+  auto deep = assess::detectAngles(curve(25.0, 42.0, 0.07), c, s);
+  EXPECT_NEAR(deep.heapFormation.angle / kDegToRad, 25.0, 1e-9);
+  // Scaling every length (d, H, L and the displacements) changes nothing.
+  auto big = curve(25.0, 42.0);
+  for (auto& t : big) t.comAlong *= 10.0;
+  s = scales();
+  s.dMean *= 10;
+  s.bedHeight *= 10;
+  s.bedLength *= 10;
+  const auto a = assess::detectAngles(big, c, s);
+  EXPECT_NEAR(a.heapFormation.angle / kDegToRad, 25.0, 1e-9);
+  EXPECT_NEAR(a.repose.angle / kDegToRad, 42.0, 1e-9);
+}
+
+TEST(TiltCriteria, SlideWithoutPriorFlowIsAlsoTheHeapAngle) {
+  const assess::TiltCriteria c;
+  const auto a = assess::detectAngles(curve(100.0, 30.0), c, scales());
+  ASSERT_TRUE(a.repose.found);
+  EXPECT_NEAR(a.repose.angle / kDegToRad, 30.0, 1e-9);
+  EXPECT_NEAR(a.heapFormation.angle / kDegToRad, 30.0, 1e-9);
+}
+
+TEST(TiltCriteria, NothingFoundOnAStillCurveAndOnlineWaitsForTheSustainRange) {
+  const assess::TiltCriteria c;
+  auto still = curve(100.0, 100.0);
+  const auto a = assess::detectAngles(still, c, scales());
+  EXPECT_FALSE(a.heapFormation.found);
+  EXPECT_FALSE(a.repose.found);
+  EXPECT_FALSE(a.surfaceAfterFailure.found);
+  // Online (incomplete) curve ending just after the onset: not yet decidable.
+  auto partial = curve(25.0, 42.0);
+  partial.resize(52);  // up to 25.5 deg; sustain needs up to 26
+  EXPECT_FALSE(assess::detectAngles(partial, c, scales(), false).heapFormation.found);
+  EXPECT_TRUE(assess::detectAngles(partial, c, scales(), true).heapFormation.found);
+}
+
+TEST(TiltStats, StudentTQuantiles) {
+  EXPECT_NEAR(assess::studentT(0.95, 1), 12.706, 1e-3);
+  EXPECT_NEAR(assess::studentT(0.95, 2), 4.303, 1e-3);
+  EXPECT_NEAR(assess::studentT(0.95, 4), 2.776, 1e-3);
+  EXPECT_NEAR(assess::studentT(0.95, 30), 2.042, 1e-3);
+  EXPECT_NEAR(assess::studentT(0.95, 100000), 1.960, 1e-3);
+}
+
+TEST(TiltStats, MeanStdInterval) {
+  const double d = kDegToRad;
+  const auto s = assess::angleStats({40 * d, 42 * d, 44 * d}, "c");
+  EXPECT_EQ(s.count, 3);
+  EXPECT_NEAR(s.mean / d, 42.0, 1e-12);
+  EXPECT_NEAR(s.stdev / d, 2.0, 1e-12);
+  EXPECT_NEAR(s.ci95Half / d, 4.303 * 2.0 / std::sqrt(3.0), 1e-3);
+  EXPECT_NEAR(s.ci95Low / d, 42.0 - s.ci95Half / d, 1e-12);
+  const auto j = s.toJson();
+  for (const char* k : {"mean", "std", "ci95", "ci95_half_width", "per_seed", "found", "seeds", "criterion",
+                        "mean_to_half_degree"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_NEAR(j["mean"].get<double>(), 42.0, 1e-9);
+  EXPECT_EQ(j["per_seed"].size(), 3u);
+  // A missing seed is reported as null and left out of the statistics; one value: no std.
+  const auto m = assess::angleStats({40 * d, std::nullopt}, "c");
+  EXPECT_EQ(m.count, 1);
+  EXPECT_TRUE(m.toJson()["per_seed"][1].is_null());
+  EXPECT_TRUE(m.toJson()["std"].is_null());
+  EXPECT_TRUE(m.toJson()["ci95"].is_null());
+}
+
+TEST(TiltResultJson, HasTheRequiredKeys) {
+  assess::TiltResult r;
+  assess::TiltSeedResult s;
+  s.seed = 7;
+  s.curve = curve(25.0, 42.0);
+  s.scales = scales();
+  s.angles = assess::detectAngles(s.curve, r.criteria, s.scales);
+  r.seeds.push_back(s);
+  r.heapFormation = assess::angleStats({s.angles.heapFormation.angle}, "h");
+  r.repose = assess::angleStats({s.angles.repose.angle}, "r");
+  r.surfaceAfterFailure = assess::angleStats({s.angles.surfaceAfterFailure.angle}, "s");
+  const auto j = r.toJson();
+  for (const char* k : {"heap_formation_angle_deg", "repose_angle_deg", "surface_angle_after_failure_deg",
+                        "tilt_rate_deg_per_s", "protocol", "criteria", "material", "curves", "seeds", "imsbc"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  for (const char* k : {"mean", "std", "ci95", "per_seed"}) EXPECT_TRUE(j["repose_angle_deg"].contains(k)) << k;
+  EXPECT_NEAR(j["repose_angle_deg"]["mean"].get<double>(), 42.0, 1e-9);
+  EXPECT_NEAR(j["tilt_rate_deg_per_s"].get<double>(), 0.3, 1e-12);
+  EXPECT_EQ(j["protocol"]["kind"], "continuous");
+  EXPECT_EQ(j["curves"][0]["angle_deg"].size(), s.curve.size());
+  EXPECT_NE(j["imsbc"]["shipboard_conversion"].get<std::string>().find("UNVERIFIED"), std::string::npos);
+}
+
+TEST(TiltCase, ParsesAndReportsErrors) {
+  nlohmann::json doc = nlohmann::json::parse(R"({
+    "container": {"type": "tilting_box", "length_m": 0.09, "height_m": 0.03},
+    "fill": {"height_m": 0.03, "seed": 5},
+    "tilt": {"protocol": "step", "step_deg": 0.5, "max_angle_deg": 45, "seeds": 2,
+             "criteria": {"bulk_fraction": 0.3}, "output": {"vtk_frames": 4}}
+  })");
+  const auto t = assess::parseTiltCase(doc, "c.json", "");
+  EXPECT_EQ(t.protocol.kind, assess::TiltProtocolKind::StepRelax);
+  EXPECT_NEAR(t.protocol.stepAngle / kDegToRad, 0.5, 1e-12);
+  EXPECT_NEAR(t.protocol.maxAngle / kDegToRad, 45.0, 1e-12);
+  EXPECT_EQ(t.seeds, (std::vector<std::uint64_t>{5, 6}));
+  EXPECT_DOUBLE_EQ(t.criteria.bulkFraction, 0.3);
+  EXPECT_EQ(t.output.vtkFrames, 4);
+
+  doc["tilt"] = nlohmann::json::parse(R"({"protocol": "fast", "rate_deg_per_s": -1, "step_deg": 60, "sedes": 3,
+                                          "criteria": {"bulk_fraction": 2}})");
+  doc["material"] = nlohmann::json::parse(R"({"friction": -0.2})");
+  try {
+    assess::parseTiltCase(doc, "c.json", "");
+    FAIL() << "expected an InputError";
+  } catch (const core::InputError& e) {
+    const std::string s = e.what();
+    EXPECT_NE(s.find("c.json: /material/friction: expected a number >= 0, got -0.2"), std::string::npos) << s;
+    EXPECT_NE(s.find("c.json: /tilt/sedes: unknown key (did you mean \"seeds\"?)"), std::string::npos) << s;
+    EXPECT_NE(s.find("c.json: /tilt/protocol: expected one of \"continuous\", \"step\", got \"fast\""), std::string::npos) << s;
+    EXPECT_NE(s.find("c.json: /tilt/rate_deg_per_s: expected a number > 0, got -1"), std::string::npos) << s;
+    EXPECT_NE(s.find("c.json: /tilt/step_deg: expected a number > 0 and <= max_angle_deg (50), got 60"), std::string::npos) << s;
+    EXPECT_NE(s.find("c.json: /tilt/criteria/bulk_fraction: expected a number in (0, 1], got 2"), std::string::npos) << s;
+  }
+}

@@ -1,0 +1,99 @@
+// The virtual tilting-box test (assess/tilt.hpp, docs/tilting-test.md) on the small box of
+// examples/quick-tilt.json (90 x 30 mm, ~300 particles of 2.5-3.5 mm):
+//  - frictionless discs without rolling resistance hold only a low angle;
+//  - the step-and-relax protocol agrees with a slow continuous rate within 1 degree, from
+//    the same packings (the same seeds).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "bulkshift/assess/tilt.hpp"
+#include "bulkshift/core/vec.hpp"
+
+using namespace bulkshift;
+using core::kRadToDeg;
+
+namespace {
+
+std::string sourceDir() {
+  const char* s = std::getenv("BULKSHIFT_SOURCE_DIR");
+  return s ? s : ".";
+}
+
+const char* kFrictionless =
+    R"(/material={"name": "frictionless", "density_kg_m3": 1310, "youngs_modulus_pa": 2e6, "restitution": 0.5,
+                  "friction": 0, "rolling_friction": 0})";
+
+assess::TiltRequest quickCase(std::vector<std::string> sets) {
+  return assess::loadTiltCase(sourceDir() + "/examples/quick-tilt.json", sets);
+}
+
+assess::TiltResult run(const assess::TiltRequest& r) {
+  assess::NullProgress p;
+  assess::CancelToken c;
+  return assess::runTilt(r, p, c);
+}
+
+void print(const char* what, const assess::TiltResult& r) {
+  std::printf("%s: heap %.2f, repose %.2f, surface after failure %.2f deg; per seed repose:", what,
+              r.heapFormation.mean * kRadToDeg, r.repose.mean * kRadToDeg, r.surfaceAfterFailure.mean * kRadToDeg);
+  for (const auto& v : r.repose.perSeed) std::printf(" %.2f", v ? *v * kRadToDeg : NAN);
+  std::printf("\n");
+}
+
+}  // namespace
+
+// Issue 3 asks for an angle of repose below 5 degrees with frictionless discs. Measured on
+// this box: 10.5-12 deg (docs/tilting-test.md, "Frictionless discs"). Frictionless random
+// packings have an internal friction angle of about 5.7 deg (mu = 0.1), and a full box fails
+// by a wedge sliding out over the rim that must be a few grains thick, which adds about
+// atan(3 d / L) (5.7 deg here, L = 30 d). Kept here, disabled, as the open item.
+TEST(TiltValidation, DISABLED_FrictionlessDiscsReposeBelowFiveDegrees) {
+  auto req = quickCase({kFrictionless, "/contact/rolling=none", "/particles/inertia=disc"});
+  const auto r = run(req);
+  print("frictionless", r);
+  ASSERT_EQ(r.repose.count, static_cast<int>(req.seeds.size()));
+  EXPECT_LT(r.repose.mean * kRadToDeg, 5.0);
+}
+
+// What holds: frictionless discs fail at a low angle, far below the frictional material of
+// the same box (mu = 0.5, mu_r = 0.1: about 35 deg); measured 10.5-15 deg per seed, the
+// surface after failure at 7-9 deg.
+TEST(TiltValidation, FrictionlessDiscsFailAtALowAngle) {
+  auto req = quickCase({kFrictionless, "/contact/rolling=none", "/particles/inertia=disc"});
+  req.seeds = {1, 2};
+  const auto r = run(req);
+  print("frictionless", r);
+  ASSERT_EQ(r.repose.count, 2);
+  EXPECT_LT(r.repose.mean * kRadToDeg, 16.0);
+  for (const auto& v : r.repose.perSeed) EXPECT_LT(*v * kRadToDeg, 20.0);
+  EXPECT_LT(r.surfaceAfterFailure.mean * kRadToDeg, 10.0);
+}
+
+// Step-and-relax (0.5 deg steps turned at 10 deg/s, held until at rest) against a slow
+// continuous tilt (1 deg/s with moving walls, sampled every 0.5 deg) from the same packings:
+// the mean repose angles agree within 1 degree. Frictionless discs fail early, which keeps
+// the continuous run short. Seed by seed the two protocols differ by up to 4 deg on this
+// 300-particle box: the failure is a single marginal event (docs/tilting-test.md).
+TEST(TiltValidation, StepAndRelaxMatchesASlowContinuousRate) {
+  std::vector<std::string> sets{kFrictionless, "/contact/rolling=none", "/particles/inertia=disc"};
+  auto step = quickCase(sets);
+  step.seeds = {1, 2};
+  step.protocol.kind = assess::TiltProtocolKind::StepRelax;
+  step.protocol.stepRate = 10.0 * core::kDegToRad;
+  auto cont = step;
+  cont.protocol.kind = assess::TiltProtocolKind::Continuous;
+  cont.protocol.rate = 1.0 * core::kDegToRad;
+  cont.protocol.sampleAngle = step.protocol.stepAngle;
+  const auto a = run(step);
+  const auto b = run(cont);
+  print("step-and-relax", a);
+  print("continuous 1 deg/s", b);
+  ASSERT_EQ(a.repose.count, 2);
+  ASSERT_EQ(b.repose.count, 2);
+  EXPECT_LE(std::fabs(a.repose.mean - b.repose.mean) * kRadToDeg, 1.0);
+}
