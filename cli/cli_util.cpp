@@ -98,4 +98,23 @@ void writeJsonFile(const std::string& path, const nlohmann::json& doc) {
   core::writeFileAtomic(path, doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
+CaseArgs caseArgs(const boost::program_options::variables_map& vm) {
+  CaseArgs a;
+  if (!vm.count("case")) throw UsageError("missing the case file (CASE.json)");
+  a.casePath = vm["case"].as<std::string>();
+  a.outDir = vm["out"].as<std::string>();
+  if (a.outDir.empty()) throw UsageError("--out: expected a folder name, got \"\"");
+  {
+    std::error_code ec;
+    if (std::filesystem::exists(a.outDir, ec) && !std::filesystem::is_directory(a.outDir, ec))
+      throw UsageError("--out: expected a folder, got the file \"" + a.outDir + "\"");
+  }
+  if (vm.count("set")) a.sets = vm["set"].as<std::vector<std::string>>();
+  if (vm.count("json")) {
+    a.jsonPath = vm["json"].as<std::string>();
+    checkOutputFile("json", a.jsonPath);
+  }
+  return a;
+}
+
 }  // namespace bulkshift::cli

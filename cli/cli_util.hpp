@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include <boost/program_options/variables_map.hpp>
 #include <nlohmann/json.hpp>
 
 #include "bulkshift/core/diagnostics.hpp"
@@ -46,5 +47,13 @@ std::vector<double> parseNumberList(std::string_view option, const std::vector<s
 void checkOutputFile(std::string_view option, const std::string& path);
 /// Writes the document, pretty-printed, atomically (core::writeFileAtomic).
 void writeJsonFile(const std::string& path, const nlohmann::json& doc);
+
+/// The arguments every case-taking command shares: CASE.json, --out DIR, --set, --json.
+struct CaseArgs {
+  std::string casePath, outDir, jsonPath;
+  std::vector<std::string> sets;
+};
+/// Reads and checks them (UsageError naming the option).
+CaseArgs caseArgs(const boost::program_options::variables_map& vm);
 
 }  // namespace bulkshift::cli

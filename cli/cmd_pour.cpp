@@ -27,22 +27,11 @@ void definePour(CommandOptions& opts) {
 }
 
 int runPour(const po::variables_map& vm) {
-  if (!vm.count("case")) throw UsageError("missing the case file (CASE.json)");
-  const std::string casePath = vm["case"].as<std::string>();
-  const std::string outDir = vm["out"].as<std::string>();
-  if (outDir.empty()) throw UsageError("--out: expected a folder name, got \"\"");
-  {
-    std::error_code ec;
-    if (std::filesystem::exists(outDir, ec) && !std::filesystem::is_directory(outDir, ec))
-      throw UsageError("--out: expected a folder, got the file \"" + outDir + "\"");
-  }
-  std::vector<std::string> sets;
-  if (vm.count("set")) sets = vm["set"].as<std::vector<std::string>>();
-  std::string jsonPath;
-  if (vm.count("json")) {
-    jsonPath = vm["json"].as<std::string>();
-    checkOutputFile("json", jsonPath);
-  }
+  const CaseArgs args = caseArgs(vm);
+  const std::string& casePath = args.casePath;
+  const std::string& outDir = args.outDir;
+  const std::vector<std::string>& sets = args.sets;
+  const std::string& jsonPath = args.jsonPath;
 
   assess::CaseSpec c = assess::loadCase(casePath, sets);
   if (vm.count("threads")) {
