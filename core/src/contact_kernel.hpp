@@ -132,4 +132,26 @@ inline void contactKernel(const PairParams& p, const ContactInput& in, ContactHi
   out.elastic = elastic;
 }
 
+/// Calls f.template operator()<N, T, R>() for the model's law combination: the one switch
+/// from run-time law choices to an instantiated kernel (once per pass, not per contact).
+template <class F>
+void dispatchLaws(const ContactModel& cm, F&& f) {
+  using N = NormalLaw;
+  using T = TangentialLaw;
+  using R = RollingLaw;
+  auto withR = [&]<N n, T t>() {
+    if (cm.rolling == R::Epsd) f.template operator()<n, t, R::Epsd>();
+    else f.template operator()<n, t, R::None>();
+  };
+  auto withT = [&]<N n>() {
+    if (cm.tangential == T::Mindlin) withR.template operator()<n, T::Mindlin>();
+    else withR.template operator()<n, T::ViscousCoulomb>();
+  };
+  switch (cm.normal) {
+    case N::Hertz: withT.template operator()<N::Hertz>(); break;
+    case N::Seed: withT.template operator()<N::Seed>(); break;
+    case N::Linear: withT.template operator()<N::Linear>(); break;
+  }
+}
+
 }  // namespace bulkshift::core::detail

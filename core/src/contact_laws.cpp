@@ -189,23 +189,7 @@ double normalElasticForce(NormalLaw law, const PairParams& p, double xi, double 
 ContactOutput evaluateContact(const ContactModel& m, const PairParams& p, const ContactInput& in, ContactHistory& h,
                               double dt) {
   ContactOutput out;
-  using N = NormalLaw;
-  using T = TangentialLaw;
-  using R = RollingLaw;
-  auto go = [&]<N n, T t, R r>() { detail::contactKernel<n, t, r>(p, in, h, dt, out); };
-  auto withR = [&]<N n, T t>() {
-    if (m.rolling == R::Epsd) go.template operator()<n, t, R::Epsd>();
-    else go.template operator()<n, t, R::None>();
-  };
-  auto withT = [&]<N n>() {
-    if (m.tangential == T::Mindlin) withR.template operator()<n, T::Mindlin>();
-    else withR.template operator()<n, T::ViscousCoulomb>();
-  };
-  switch (m.normal) {
-    case N::Hertz: withT.template operator()<N::Hertz>(); break;
-    case N::Seed: withT.template operator()<N::Seed>(); break;
-    case N::Linear: withT.template operator()<N::Linear>(); break;
-  }
+  detail::dispatchLaws(m, [&]<NormalLaw n, TangentialLaw t, RollingLaw r>() { detail::contactKernel<n, t, r>(p, in, h, dt, out); });
   return out;
 }
 

@@ -121,21 +121,18 @@ std::vector<std::uint32_t> sortOrder(const Workspace& ws, std::size_t n) {
 void rebuildLists(const Model& m, State& s, Workspace& ws, const std::vector<std::uint32_t>* oldOf) {
   const std::size_t n = s.size();
   const double skin = m.skin;
-  // Offsets of the old tables by (old) particle index.
-  const std::size_t nOld = oldOf ? (oldOf->empty() ? 0 : *std::max_element(oldOf->begin(), oldOf->end()) + 1) : n;
-  std::vector<std::uint32_t> oldPairStart(std::max(nOld, std::size_t{0}) + 1, 0), oldWallStart(nOld + 1, 0);
-  {
-    const std::size_t big = std::max<std::size_t>(nOld, 1);
-    oldPairStart.assign(big + 1, 0);
-    oldWallStart.assign(big + 1, 0);
-    for (std::size_t p = 0; p < s.pairs.size(); ++p)
-      if (s.pairs.i[p] < big) ++oldPairStart[s.pairs.i[p] + 1];
-    for (std::size_t p = 0; p < s.wallPairs.size(); ++p)
-      if (s.wallPairs.i[p] < big) ++oldWallStart[s.wallPairs.i[p] + 1];
-    for (std::size_t k = 0; k < big; ++k) {
-      oldPairStart[k + 1] += oldPairStart[k];
-      oldWallStart[k + 1] += oldWallStart[k];
-    }
+  // Offsets of the old tables by (old) particle index; entries beyond the old particle
+  // count (a corrupt table) are ignored.
+  const std::size_t nOld = std::max<std::size_t>(
+      1, oldOf ? (oldOf->empty() ? 0 : *std::max_element(oldOf->begin(), oldOf->end()) + 1) : n);
+  std::vector<std::uint32_t> oldPairStart(nOld + 1, 0), oldWallStart(nOld + 1, 0);
+  for (std::size_t p = 0; p < s.pairs.size(); ++p)
+    if (s.pairs.i[p] < nOld) ++oldPairStart[s.pairs.i[p] + 1];
+  for (std::size_t p = 0; p < s.wallPairs.size(); ++p)
+    if (s.wallPairs.i[p] < nOld) ++oldWallStart[s.wallPairs.i[p] + 1];
+  for (std::size_t k = 0; k < nOld; ++k) {
+    oldPairStart[k + 1] += oldPairStart[k];
+    oldWallStart[k + 1] += oldWallStart[k];
   }
   auto oldIndex = [&](std::size_t a) -> std::uint32_t { return oldOf ? (*oldOf)[a] : static_cast<std::uint32_t>(a); };
 
@@ -463,7 +460,7 @@ struct ForcePass {
   // per slab, as soon as a particle's force is complete (one sweep over the particles).
   void run(const StepInputs& in, bool kick) {
     const std::size_t n = s.size();
-    const std::size_t np = s.pairs.size(), nw = s.wallPairs.size();
+    const std::size_t nw = s.wallPairs.size();
     const int T = ws.threads;
     const std::size_t nslab = ws.slabStart.size() - 1;
     // Partial sums per slab: [3k] its cross pairs, [3k+1] its internal pairs, [3k+2] its
@@ -636,7 +633,6 @@ struct ForcePass {
       ws.maxOverlapI = s.pairs.i[chunkArg[oarg]];
       ws.maxOverlapJ = s.pairs.j[chunkArg[oarg]];
     }
-    (void)np;
     s.gravity = in.gravity;
     s.forcesValid = true;
     if (kick) {
@@ -660,32 +656,13 @@ struct ForcePass {
   }
 };
 
-template <class F>
-void dispatch(const ContactModel& cm, F&& f) {
-  using N = NormalLaw;
-  using T = TangentialLaw;
-  using R = RollingLaw;
-  auto withR = [&]<N n, T t>() {
-    if (cm.rolling == R::Epsd) f.template operator()<n, t, R::Epsd>();
-    else f.template operator()<n, t, R::None>();
-  };
-  auto withT = [&]<N n>() {
-    if (cm.tangential == T::Mindlin) withR.template operator()<n, T::Mindlin>();
-    else withR.template operator()<n, T::ViscousCoulomb>();
-  };
-  switch (cm.normal) {
-    case N::Hertz: withT.template operator()<N::Hertz>(); break;
-    case N::Seed: withT.template operator()<N::Seed>(); break;
-    case N::Linear: withT.template operator()<N::Linear>(); break;
-  }
-}
 
 void computeForces(const Model& m, State& s, Workspace& ws, const StepInputs& in, double dt, bool predicted,
                    bool kick) {
   const double* vx = predicted ? ws.vpx.data() : s.vx.data();
   const double* vy = predicted ? ws.vpy.data() : s.vy.data();
   const double* w = predicted ? ws.wp.data() : s.omega.data();
-  dispatch(m.contact, [&]<NormalLaw N, TangentialLaw T, RollingLaw R>() {
+  detail::dispatchLaws(m.contact, [&]<NormalLaw N, TangentialLaw T, RollingLaw R>() {
     ForcePass<N, T, R> pass{m, s, ws, dt, vx, vy, w};
     pass.run(in, kick);
   });
@@ -898,7 +875,7 @@ std::size_t memoryBytes(const State& s, const Workspace& w) {
   b += cap(w.refX) + cap(w.refY) + cap(w.cellStart) + cap(w.cellItems) + cap(w.cellOf) + cap(w.pairStart) + cap(w.wallStart);
   b += cap(w.slabStart) + cap(w.slabOf) + cap(w.cross) + cap(w.crossStart) + cap(w.inStart) + cap(w.incoming) + cap(w.pfx) + cap(w.pfy) + cap(w.ptqi) + cap(w.ptqj) + cap(w.touch);
   b += cap(w.wfx) + cap(w.wfy) + cap(w.wtq) + cap(w.wcx) + cap(w.wcy) + cap(w.wtouch) + cap(w.coordination);
-  b += cap(w.chunkA) + cap(w.chunkB) + cap(w.chunkC) + cap(w.tmpI) + cap(w.tmpJ);
+  b += cap(w.chunkA) + cap(w.chunkB) + cap(w.chunkC);
   return b;
 }
 std::uint64_t rebuildCount(const Workspace& ws) { return ws.rebuilds; }

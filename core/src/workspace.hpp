@@ -44,8 +44,6 @@ struct Workspace {
   bool nonFinite = false;
   std::uint32_t escaped = 0, firstEscaped = 0;
   std::uint64_t rebuilds = 0, sorts = 0;
-  // Scratch for the rebuild.
-  std::vector<std::uint32_t> tmpI, tmpJ;
 };
 
 }  // namespace bulkshift::core
