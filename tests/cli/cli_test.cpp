@@ -96,6 +96,22 @@ class Sandbox {
   fs::path m_dir;
 };
 
+// A command line that must fail with exit 2, this first error line and nothing on stdout.
+struct UsageCase {
+  std::vector<std::string> args;
+  std::string line;
+};
+void expectUsageErrors(Sandbox& s, const std::vector<UsageCase>& cases) {
+  for (const auto& c : cases) {
+    const Outcome r = s.run(c.args);
+    std::string joined;
+    for (const auto& a : c.args) joined += a + " ";
+    EXPECT_EQ(r.code, 2) << joined;
+    EXPECT_EQ(r.firstErr(), c.line) << joined;
+    EXPECT_TRUE(r.out.empty()) << joined;
+  }
+}
+
 /// A case small enough to pour in a second or two.
 const char* kTinyCase = R"({
   "schema": "bulkshift.case/1",
@@ -149,11 +165,7 @@ TEST(Cli, UsageErrors) {
   EXPECT_TRUE(none.out.empty());
   EXPECT_EQ(none.err.rfind("bulkshift ", 0), 0u);  // the help, on stderr
 
-  struct Case {
-    std::vector<std::string> args;
-    std::string line;
-  };
-  const std::vector<Case> cases{
+  const std::vector<UsageCase> cases{
       {{"foo"}, "bulkshift: error: unknown command 'foo'"},
       {{"pou"}, "bulkshift: error: unknown command 'pou'"},  // no abbreviations
       {{"help", "foo"}, "bulkshift: error: unknown command 'foo'"},
@@ -182,14 +194,7 @@ TEST(Cli, UsageErrors) {
       {{"bench", "--threads=0"}, "bulkshift: error: --threads: expected an integer >= 1, got 0"},
       {{"bench", "--steps=-1"}, "bulkshift: error: --steps: expected an integer >= 0, got -1"},
   };
-  for (const auto& c : cases) {
-    const Outcome r = s.run(c.args);
-    std::string joined;
-    for (const auto& a : c.args) joined += a + " ";
-    EXPECT_EQ(r.code, 2) << joined;
-    EXPECT_EQ(r.firstErr(), c.line) << joined;
-    EXPECT_TRUE(r.out.empty()) << joined;
-  }
+  expectUsageErrors(s, cases);
 }
 
 // ---- input errors ----------------------------------------------------------------------
@@ -301,11 +306,7 @@ TEST(Cli, TiltBadInput) {
             "bulkshift: error: t.json: /tilt/max_angle_deg: expected a number in (0, 89], got 95\n");
   EXPECT_FALSE(fs::exists(s.dir() / "o"));
   const std::string q = kSource + "/examples/quick-tilt.json";
-  struct Case {
-    std::vector<std::string> args;
-    std::string line;
-  };
-  const std::vector<Case> cases{
+  const std::vector<UsageCase> cases{
       {{"tilt", q}, "bulkshift: error: the option '--out' is required but missing"},
       {{"tilt", "--out", "o"}, "bulkshift: error: missing the case file (CASE.json)"},
       {{"tilt", q, "--out", "o", "--protocol", "fast"},
@@ -317,14 +318,7 @@ TEST(Cli, TiltBadInput) {
        "bulkshift: error: " + q + ": /tilt/seeds: expected an integer in [1, 1000], got 0"},
       {{"tilt", "missing.json", "--out", "o"}, "bulkshift: error: missing.json: cannot open: No such file or directory"},
   };
-  for (const auto& c : cases) {
-    r = s.run(c.args);
-    std::string joined;
-    for (const auto& a : c.args) joined += a + " ";
-    EXPECT_EQ(r.code, 2) << joined;
-    EXPECT_EQ(r.firstErr(), c.line) << joined;
-    EXPECT_TRUE(r.out.empty()) << joined;
-  }
+  expectUsageErrors(s, cases);
 }
 
 TEST(Cli, TiltQuickRun) {

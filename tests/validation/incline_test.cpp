@@ -31,15 +31,8 @@ struct Incline : bv::SingleRun {
 // Soft-ish material (E = 1e7 Pa: static overlap 0.15 % of d), e = 0.5 to damp the start-up
 // transient; the automatic dt at impact speed 0.1 m/s (the disc never impacts anything).
 Incline makeIncline(double tanTheta, double mu, TangentialLaw law, double gammaS = 0.0) {
-  WorldSpec w = defaultWorldSpec();
-  MaterialSpec mat = defaultMaterial();
-  mat.youngsModulus = 1e7;
-  mat.restitution = 0.5;
-  mat.frictionStatic = mat.frictionDynamic = mu;
-  if (gammaS > 0.0) mat.gammaS = gammaS;
-  w.materials = {mat, mat};
-  w.container = bv::floorContainer(-0.5, 2.0);
-  w.container.wallMaterial = 1;
+  WorldSpec w = bv::singleDiscWorld(mu, 0.0, -0.5, 2.0);
+  if (gammaS > 0.0) w.materials[0].gammaS = w.materials[1].gammaS = gammaS;
   w.contact.normal = NormalLaw::Hertz;
   w.contact.tangential = law;
   w.contact.rolling = RollingLaw::None;
@@ -53,6 +46,7 @@ Incline makeIncline(double tanTheta, double mu, TangentialLaw law, double gammaS
   const MassProps mp = inc.model->massOf(kR, 0);
   inc.mass = mp.mass;
   // Start at the static normal overlap, at rest, rotation locked: I = 1e12 m r^2.
+  const MaterialSpec& mat = w.materials[0];
   const double eStar = bv::effectiveModulus(mat.youngsModulus, mat.poissonRatio, mat.youngsModulus, mat.poissonRatio);
   const double xi = bv::hertzStaticOverlap(eStar, kR, mp.mass * kG * std::cos(theta));
   inc.state.addParticle(kR, mp.mass, 1e12 * mp.mass * kR * kR, 0, 0.0, kR - xi);

@@ -29,15 +29,7 @@ struct Slope : bv::SingleRun {
 
 // E = 1e7 Pa (static overlap xi/r = 1.4e-3), e = 0.5, mu = 1, automatic dt at 0.1 m/s.
 Slope makeSlope(double tanTheta, Inertia inertia, double muR) {
-  WorldSpec w = defaultWorldSpec();
-  MaterialSpec mat = defaultMaterial();
-  mat.youngsModulus = 1e7;
-  mat.restitution = 0.5;
-  mat.frictionStatic = mat.frictionDynamic = 1.0;
-  mat.rollingFriction = muR;
-  w.materials = {mat, mat};
-  w.container = bv::floorContainer(-0.5, 2.0);
-  w.container.wallMaterial = 1;
+  WorldSpec w = bv::singleDiscWorld(1.0, muR, -0.5, 2.0);
   w.contact.normal = NormalLaw::Hertz;
   w.contact.tangential = TangentialLaw::Mindlin;
   w.contact.rolling = muR > 0.0 ? RollingLaw::Epsd : RollingLaw::None;
@@ -49,6 +41,7 @@ Slope makeSlope(double tanTheta, Inertia inertia, double muR) {
   w.solver.impactSpeed = 0.1;
   s.model = compile(w);
   const MassProps mp = s.model->massOf(kR, 0);
+  const MaterialSpec& mat = w.materials[0];
   const double eStar = bv::effectiveModulus(mat.youngsModulus, mat.poissonRatio, mat.youngsModulus, mat.poissonRatio);
   const double xi = bv::hertzStaticOverlap(eStar, kR, mp.mass * kG * std::cos(s.theta));
   s.state.addParticle(kR, mp.mass, mp.inertia, 0, 0.0, kR - xi);

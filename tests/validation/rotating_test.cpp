@@ -27,15 +27,7 @@ struct RideResult {
 // locked (I = 1e12 m r^2).
 RideResult ride(double muR, bool lock) {
   const double d = 0.01, r = 0.5 * d, omega = 0.05, angleEnd = 5.0 * kDegToRad, x0 = 0.1;
-  WorldSpec w = defaultWorldSpec();
-  MaterialSpec mat = defaultMaterial();
-  mat.youngsModulus = 1e7;
-  mat.restitution = 0.5;
-  mat.frictionStatic = mat.frictionDynamic = 0.5;
-  mat.rollingFriction = muR;
-  w.materials = {mat, mat};
-  w.container = bv::floorContainer(-0.2, 0.2);
-  w.container.wallMaterial = 1;
+  WorldSpec w = bv::singleDiscWorld(0.5, muR, -0.2, 0.2);
   w.container.pivot = {0.0, 0.0};
   w.contact.rolling = muR > 0.0 ? RollingLaw::Epsd : RollingLaw::None;
   w.particles.inertia = Inertia::Disc;
@@ -43,6 +35,7 @@ RideResult ride(double muR, bool lock) {
   w.solver.impactSpeed = 0.1;
   auto m = compile(w);
   const MassProps mp = m->massOf(r, 0);
+  const MaterialSpec& mat = w.materials[0];
   const double eStar = bv::effectiveModulus(mat.youngsModulus, mat.poissonRatio, mat.youngsModulus, mat.poissonRatio);
   const double xi = bv::hertzStaticOverlap(eStar, r, mp.mass * 9.81);
   State s;

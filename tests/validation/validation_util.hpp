@@ -183,6 +183,22 @@ inline double fitSlope(const std::vector<double>& x, const std::vector<double>& 
   return (n * sxy - sx * sy) / d;
 }
 
+// A world for one particle on a floor from x0 to x1: soft-ish Hertz contacts (E = 1e7 Pa,
+// static overlap about 0.15 % of a 10 mm disc), e = 0.5 to damp start-up transients,
+// friction mu (static = dynamic) and rolling friction muR, walls of the same material.
+inline core::WorldSpec singleDiscWorld(double mu, double muR, double x0, double x1) {
+  core::WorldSpec w = core::defaultWorldSpec();
+  core::MaterialSpec mat = core::defaultMaterial();
+  mat.youngsModulus = 1e7;
+  mat.restitution = 0.5;
+  mat.frictionStatic = mat.frictionDynamic = mu;
+  mat.rollingFriction = muR;
+  w.materials = {mat, mat};
+  w.container = floorContainer(x0, x1);
+  w.container.wallMaterial = 1;
+  return w;
+}
+
 // One compiled model with its state and workspace, stepped with fixed inputs: the
 // single-particle tests (incline, rolling) share it.
 struct SingleRun {
