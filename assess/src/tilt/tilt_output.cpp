@@ -10,13 +10,14 @@
 #include "bulkshift/assess/tilt.hpp"
 #include "bulkshift/core/checkpoint.hpp"
 #include "bulkshift/core/vec.hpp"
-#include "svg_plot.hpp"
+#include "bulkshift/rules/svg_plot.hpp"
 #include "tilt_internal.hpp"
 
 namespace bulkshift::assess {
 
 namespace fs = std::filesystem;
 using core::kRadToDeg;
+namespace svg = rules::svg;
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace bulkshift::assess::svg {
+namespace bulkshift::rules::svg {
 
 struct Series {
   std::string label;
@@ -37,4 +37,4 @@ std::string escape(const std::string& s);
 /// A colour between red (t = 0) and blue (t = 1), through purple, as "#rrggbb".
 std::string redToBlue(double t);
 
-}  // namespace bulkshift::assess::svg
+}  // namespace bulkshift::rules::svg

@@ -1,12 +1,12 @@
 // A small SVG line-plot writer (svg_plot.hpp).
-#include "svg_plot.hpp"
+#include "bulkshift/rules/svg_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-namespace bulkshift::assess::svg {
+namespace bulkshift::rules::svg {
 
 std::string escape(const std::string& s) {
   std::string o;
@@ -139,4 +139,4 @@ std::string LinePlot::render() const {
   return o.str();
 }
 
-}  // namespace bulkshift::assess::svg
+}  // namespace bulkshift::rules::svg
