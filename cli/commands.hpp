@@ -40,5 +40,13 @@ void defineBench(CommandOptions& opts);
 int runBench(const po::variables_map& vm);
 void defineTilt(CommandOptions& opts);
 int runTilt(const po::variables_map& vm);
+void defineCalibrate(CommandOptions& opts);
+int runCalibrate(const po::variables_map& vm);
+void defineHydrostatics(CommandOptions& opts);
+int runHydrostatics(const po::variables_map& vm);
+void defineRoll(CommandOptions& opts);
+int runRoll(const po::variables_map& vm);
+void defineSweep(CommandOptions& opts);
+int runSweep(const po::variables_map& vm);
 
 }  // namespace bulkshift::cli

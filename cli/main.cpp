@@ -38,6 +38,28 @@ constexpr Command kCommands[] = {
      "Writes into DIR: result.json, curves_seed<S>.csv, profile_seed<S>.csv, com.svg and\n"
      "snapshot_heap|repose_seed<S>.svg. See docs/tilting-test.md. Ctrl-C keeps the finished seeds.",
      defineTilt, runTilt},
+    {"calibrate", "find the DEM friction and rolling resistance that reproduce a measured angle of repose",
+     "calibrate CASE.json --target-repose DEG --out DIR [options]",
+     "Runs the virtual tilting-box test of CASE.json over a search in the sliding friction mu and the\n"
+     "rolling resistance mu_r (optionally e) until its angle of repose (and optionally its\n"
+     "heap-formation angle) matches the measured one, and writes a calibrated material file with\n"
+     "the residual and its uncertainty. See docs/tilting-test.md, \"Calibration\".",
+     defineCalibrate, runCalibrate},
+    {"hydrostatics", "hull hydrostatics and the GZ curve of a vessel",
+     "hydrostatics VESSEL.json [--json FILE] [--out DIR]",
+     "Computes the upright hydrostatics (displacement, KB, BM, KM, GM) and the GZ curve, free\n"
+     "floating and about the fixed axis, with the critical angles. See docs/hydrostatics.md.",
+     defineHydrostatics, runHydrostatics},
+    {"roll", "coupled roll in regular beam seas, granular or frozen cargo",
+     "roll CASE.json --cargo frozen|granular --omega W --amplitude A --out DIR [options]",
+     "Integrates the roll equation of the case's vessel in a regular beam sea with its cargo frozen\n"
+     "or as DEM particles, and reports the response, the cargo shift and capsize. See docs/roll.md.",
+     defineRoll, runRoll},
+    {"sweep", "roll response over wave frequencies and amplitudes, both cargoes",
+     "sweep CASE.json --omega LO:HI:STEP --amplitude A1,A2,... --out DIR [options]",
+     "Runs the independent roll cases of a grid in parallel, resumable, and plots the response\n"
+     "curves and the critical wave amplitude. See docs/roll.md.",
+     defineSweep, runSweep},
     {"bench", "the anchor benchmark: particle-steps per second on a settled bed",
      "bench [options]",
      "Builds (or reads) a settled bed of N particles and times gravity tilting at 0.3 deg/s.",

@@ -16,3 +16,16 @@ target_compile_definitions(cli_test PRIVATE BULKSHIFT_EXE="$<TARGET_FILE:bulkshi
 add_dependencies(cli_test bulkshift)
 add_test(NAME cli_test COMMAND cli_test)
 set_tests_properties(cli_test PROPERTIES LABELS unit)
+
+# Further subprocess tests of the executable, one file per command group (exe_*_test.cpp).
+file(GLOB CLI_EXE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/exe_*_test.cpp)
+foreach(f ${CLI_EXE_TESTS})
+  get_filename_component(n ${f} NAME_WE)
+  add_executable(cli_${n} ${f})
+  target_link_libraries(cli_${n} PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json bulkshift_flags)
+  target_compile_definitions(cli_${n} PRIVATE BULKSHIFT_EXE="$<TARGET_FILE:bulkshift>"
+                                              BULKSHIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(cli_${n} bulkshift)
+  add_test(NAME cli_${n} COMMAND cli_${n})
+  set_tests_properties(cli_${n} PROPERTIES LABELS unit)
+endforeach()
