@@ -1,0 +1,259 @@
+#pragma once
+/// \file roll.hpp
+/// Coupled roll in regular beam seas (issue 4; docs/roll.md): the seed paper's eq. (2)
+///
+///   (I + dI) phi'' + B1 phi' + B2 phi'|phi'| + M_R(phi) = Delta g GM r A k cos(w t) + M_cargo,
+///
+/// k = w^2/g, about the fixed axis at O (the calm waterline on the centreline), with the
+/// cargo frozen (a rigid body of the same mass, centre of mass and inertia) or granular
+/// (a DEM world filling the hold, its walls moving with the hull every DEM step; the cargo
+/// moment is the moment of all particle-wall contact forces about O).
+///
+/// Conventions: SI and radians; phi is counter-clockwise positive in the hull section as
+/// drawn (x to the right, y up), i.e. a positive heel lifts the +x side. Moments are counter-clockwise positive, except M_R, the restoring moment, which is
+/// positive when it opposes a positive heel (M_R = Delta g GZ for a ship). Hull axes:
+/// origin at the keel on the centreline, y up; the roll axis O = (0, T).
+///
+/// The dynamics here know nothing of hull polygons: the hull enters through a restoring
+/// callback, so that the integrator and its tests stand alone; roll_case.cpp glues them to
+/// the Vessel of hull.hpp.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bulkshift/assess/progress.hpp"
+#include "bulkshift/core/model.hpp"
+#include "bulkshift/core/packing.hpp"
+#include "bulkshift/core/step.hpp"
+#include "bulkshift/core/vec.hpp"
+
+namespace bulkshift::assess {
+
+/// M_R(phi), N m: restoring moment about the roll axis, positive when it opposes a positive
+/// heel. For the granular mode it is the hull's own part (buoyancy + hull weight); the
+/// cargo's weight comes from the frozen body or the DEM.
+using RestoringMoment = std::function<double(double phi)>;
+
+/// The wave moment of eq. (2): Delta g GM r A k cos(w t + phase), k = w^2/g (deep water),
+/// optionally ramped in linearly over rampTime.
+struct Excitation {
+  double omega = 0.0;         ///< rad/s
+  double amplitude = 0.0;     ///< m, wave amplitude A
+  double displacement = 0.0;  ///< kg, Delta (the whole vessel with cargo)
+  double gm = 0.0;            ///< m, upright GM of the loaded vessel
+  double r = 1.0;             ///< effective wave slope coefficient
+  double gravity = 9.81;      ///< m/s^2
+  double phase = 0.0;         ///< rad
+  double rampTime = 0.0;      ///< s (0: full amplitude from t = 0)
+  /// Delta g GM r A k, N m.
+  double momentAmplitude() const;
+  double moment(double t) const;
+};
+
+/// The hull's part of eq. (2).
+struct HullRoll {
+  double inertia = 0.0;       ///< I_h, kg m^2: dry hull about O (cargo excluded)
+  double addedInertia = 0.0;  ///< dI, kg m^2
+  double b1 = 0.0;            ///< N m s/rad
+  double b2 = 0.0;            ///< N m s^2/rad^2
+  RestoringMoment restoring;  ///< buoyancy + hull weight about O
+};
+
+/// A rigid (frozen) cargo: mass, centre of mass (hull axes, relative to O) and inertia
+/// about O, for the whole vessel length.
+struct RigidCargo {
+  double mass = 0.0;             ///< kg
+  core::Vec2 com{0.0, 0.0};      ///< m, relative to O, upright
+  double inertia = 0.0;          ///< kg m^2 about O
+  /// Counter-clockwise moment of its weight about O at heel phi, N m.
+  double weightMoment(double phi, double g) const;
+  /// Potential energy of its weight relative to upright, m g (y(phi) - y(0)), J.
+  double potential(double phi, double g) const;
+};
+
+/// Linear stiffness dM/dphi at phi (central difference, h = 1e-4 rad), N m/rad.
+double linearStiffness(const RestoringMoment& m, double phi = 0.0);
+/// B1 for a linear damping ratio zeta: 2 zeta sqrt(K It).
+double dampingFromRatio(double zeta, double stiffness, double totalInertia);
+
+/// V(phi) = integral_0^phi M(p) dp on a table over [-range, range] (Gauss-Legendre per
+/// interval of `step` rad), evaluated by cubic Hermite interpolation with M as the slope;
+/// beyond the table it integrates on the fly. Accurate to ~1e-9 of V for smooth M.
+class PotentialTable {
+ public:
+  PotentialTable() = default;
+  PotentialTable(RestoringMoment m, double range, double step);
+  double operator()(double phi) const;
+  bool empty() const { return !m_; }
+ private:
+  RestoringMoment m_;
+  double step_ = 0.0, range_ = 0.0;
+  std::vector<double> v_, d_;  // at nodes -range + k step
+  double integrate(double a, double b) const;
+};
+
+/// The DEM cargo: a world whose container is the hold (container frame = hull axes, pivot
+/// O, the world origin at O), poured and settled upright, seeded.
+struct GranularCargo {
+  std::shared_ptr<const core::Model> model;
+  core::State state;
+  core::WorkspacePtr ws;
+  core::PackingResult packing;
+  /// Slice-to-vessel factor S: masses, moments and energies of the 2D slice times S give
+  /// the vessel's (S = L / t for a slice of thickness t, or cargo mass / slice mass).
+  double scale = 1.0;
+  /// Speed relative to the hold above which a particle counts as "in motion", m/s
+  /// (0.05 sqrt(g d_mean) by default, as the tilting test).
+  double motionSpeed = 0.0;
+
+  /// Compiles the world (its container must already be the hold with pivot O), pours and
+  /// settles with `packing` (throws core::InputError, core::RunError, Cancelled).
+  /// targetMass > 0: S = targetMass / slice mass; else S = length / slice thickness.
+  void fill(const core::WorldSpec& world, const core::PackingSpec& packing, double targetMass, double length,
+            ProgressSink& progress, const CancelToken& cancel);
+  /// The same mass, centre of mass and inertia about O (particle spins included), held
+  /// rigid: the frozen cargo this packing stands for (vessel scale, hull axes from O).
+  RigidCargo rigidEquivalent() const;
+  /// Centre of mass in hull axes relative to O at the current pose.
+  core::Vec2 comHull() const;
+};
+
+/// Run settings.
+struct RollRunSettings {
+  double duration = 50.0;        ///< s
+  double timeStep = 0.0;         ///< s, frozen mode; 0: min(wave, natural period) / 2000. Granular: the DEM step
+  double phi0 = 0.0;             ///< rad, initial heel
+  double rate0 = 0.0;            ///< rad/s, initial roll rate
+  double limitAngle = 0.0;       ///< rad (> 0): |phi| beyond it is capsize; 0: none
+  bool stopAtCapsize = true;
+  double sampleInterval = 0.01;  ///< s between recorded samples
+};
+
+/// One recorded instant.
+struct RollSample {
+  double t = 0.0, phi = 0.0, rate = 0.0, accel = 0.0;  ///< s, rad, rad/s, rad/s^2
+  double waveMoment = 0.0;       ///< N m
+  double dampingMoment = 0.0;    ///< N m (-B1 phi' - B2 phi'|phi'|)
+  double restoringMoment = 0.0;  ///< N m, M_R of the hull part (opposing)
+  double cargoMoment = 0.0;      ///< N m, counter-clockwise, on the hull
+  double cargoWeightMoment = 0.0;///< N m: M_C, the cargo weight at its current CoM
+  double cargoImpactMoment = 0.0;///< N m: M_I' = M_cargo - M_C + I_c phi'' (zero for frozen cargo)
+  core::Vec2 cargoCom{0, 0};     ///< m, hull axes relative to O
+  double movingFraction = 0.0;   ///< cargo mass fraction moving relative to the hold
+  // energy, J (vessel scale), all relative to the start
+  double hullEnergy = 0.0;       ///< 0.5 (I_h + dI [+ I_c frozen]) phi'^2 + V_R(phi) [+ frozen cargo weight]
+  double cargoEnergy = 0.0;      ///< granular: S (kinetic + potential + elastic) change
+  double waveWork = 0.0;         ///< integral of M_wave phi'
+  double dampingDissipation = 0.0;  ///< integral of (B1 phi' + B2 phi'|phi'|) phi'
+  double contactDissipation = 0.0;  ///< S x the DEM ledger
+  double residual = 0.0;         ///< (hull + cargo energy change + dissipation) - wave work
+  double energyMargin = 0.0;     ///< M2: e(t) (NaN without a limit angle)
+};
+
+struct RollSeries {
+  std::vector<RollSample> samples;
+  bool capsized = false;
+  double capsizeTime = 0.0;       ///< s
+  double capsizeAngle = 0.0;      ///< rad, the signed angle when |phi| passed the limit
+  double maxAbsRoll = 0.0;        ///< rad, over the whole run
+  double energyInput = 0.0;       ///< J: initial energy + gross positive wave work
+  double maxAbsResidual = 0.0;    ///< J
+  double energyResidualFraction = 0.0;  ///< maxAbsResidual / energyInput
+  double minEnergyMargin = 0.0;   ///< M2 minimum (NaN without a limit angle)
+  double energyMarginNegativeTime = -1.0;  ///< s, first e < 0 (-1: never)
+  double timeStep = 0.0;          ///< s
+  std::uint64_t steps = 0;
+  bool granular = false;
+  RigidCargo cargo;               ///< the frozen cargo, or the rigid equivalent of the initial packing
+  double totalInertia = 0.0;      ///< I_h + dI + I_c, kg m^2
+};
+
+/// Integrates eq. (2) by velocity Verlet (the DEM's scheme), the velocity-dependent terms
+/// taken at the predicted end-of-step rate phi'_n + dt phi''_n. Frozen: `granular` null,
+/// `frozen` the rigid cargo. Granular: the DEM advanced in lock step with its dt (the hold
+/// takes the pose (phi_{n+1}, predicted rate) at each step), `frozen` ignored.
+/// Progress and cancel are honoured (throws Cancelled).
+RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const RigidCargo& frozen, GranularCargo* granular,
+                        const RollRunSettings& settings, ProgressSink& progress, const CancelToken& cancel,
+                        double gravity = 9.81);
+
+// ---- response ----------------------------------------------------------------------------
+/// The transient is removed by taking the last `periods` wave periods of the run (at most
+/// `maxFraction` of it); with no wave, the last maxFraction of the run.
+struct SteadyStateRule {
+  double periods = 10.0;
+  double maxFraction = 0.5;
+};
+
+struct SpectrumPeak {
+  double omega = 0.0;      ///< rad/s
+  double amplitude = 0.0;  ///< rad (single-sided amplitude of the component)
+};
+
+/// Peaks of the amplitude spectrum of x (uniform step dt, the mean removed, Hann window,
+/// direct DFT at the natural bins, parabolic interpolation of the log magnitude). Peaks are
+/// local maxima at least `relThreshold` of the largest, sorted by amplitude, at most maxPeaks.
+std::vector<SpectrumPeak> spectrumPeaks(const std::vector<double>& x, double dt, int maxPeaks = 3,
+                                        double relThreshold = 0.1);
+
+struct RollResponse {
+  double windowStart = 0.0, windowEnd = 0.0;  ///< s
+  int cycles = 0;                   ///< complete maxima in the window
+  double meanAmplitude = 0.0;       ///< rad: (mean of the maxima - mean of the minima) / 2
+  double windowPeak = 0.0;          ///< rad: max |phi| in the window
+  double maxAbsRoll = 0.0;          ///< rad: max |phi| over the run (transient included)
+  double bias = 0.0;                ///< rad: mean phi over the window
+  std::vector<SpectrumPeak> peaks;  ///< dominant first
+  core::Vec2 comShift{0, 0};        ///< m, cargo CoM at the end minus at the start, hull axes
+  double movingFraction = 0.0;      ///< mean over the window
+  double shiftHeel = 0.0;           ///< rad, the static heel the shift leaves (from M1)
+  bool valid = false;               ///< false: the window is too short (capsize early)
+};
+
+RollResponse analyseResponse(const RollSeries& s, double omega, const SteadyStateRule& rule = {});
+
+// ---- capsize margins (roll.md section 5) -------------------------------------------------
+/// M1: residual stability after a cargo shift. The heeling moment of the shift d (hull
+/// axes; restoring sign convention) is M_h(phi) = -m_c g (d_x cos phi - d_y sin phi); the heel phi_h is the first
+/// crossing of M_total(phi) (intact, restoring) and M_h on the side the shift heels to;
+/// the residual area is integral (M_total - M_h)/(Delta g) dphi from phi_h to
+/// min(angle of the largest difference, 40 deg, limit angle), m rad. Criteria (Grain Code
+/// A 7): phi_h <= 12 deg, area >= 0.075 m rad / lengthScale (Froude scaling of a model).
+struct ResidualStability {
+  bool found = false;          ///< false: no equilibrium heel below the limit angle
+  double heel = 0.0;           ///< rad (signed)
+  double areaTo = 0.0;         ///< rad, upper limit of the area (signed)
+  double residualArea = 0.0;   ///< m rad
+  double requiredArea = 0.075; ///< m rad
+  double heelLimit = 0.0;      ///< rad (12 deg)
+  double margin = 0.0;         ///< min(1 - |phi_h|/12 deg, A_res/A_req - 1)
+};
+ResidualStability residualStability(const RestoringMoment& totalIntact, double displacement, double cargoMass,
+                                    core::Vec2 shift, double limitAngle, double lengthScale = 1.0, double g = 9.81);
+
+/// M3: critical wave amplitude by a scan and bisection. `capsizes(A, phase)` runs one case.
+struct CriticalAmplitudeSpec {
+  double aMin = 0.002, aMax = 0.1;   ///< m, scan range (geometric)
+  int scanPoints = 8;
+  double tolerance = 0.0005;         ///< m, bisection stops below this bracket
+  double duration = 30.0;            ///< s from rest
+  std::vector<double> phases{0.0};   ///< rad; the minimum over the phases
+};
+struct CriticalAmplitude {
+  double omega = 0.0;
+  bool found = false;                ///< false: no capsize up to aMax
+  double amplitude = 0.0;            ///< m, upper end of the final bracket
+  double lowerBound = 0.0;           ///< m, largest amplitude found safe below it
+  int runs = 0;
+  std::vector<std::pair<double, bool>> scan;  ///< (A, capsized) of every run, in order
+};
+CriticalAmplitude criticalAmplitude(double omega, const std::function<bool(double a, double phase)>& capsizes,
+                                    const CriticalAmplitudeSpec& spec, ProgressSink& progress,
+                                    const CancelToken& cancel);
+
+}  // namespace bulkshift::assess
