@@ -1,16 +1,123 @@
-// bulkshift roll: placeholder until its issue's work lands.
+// bulkshift roll: one coupled-roll case (assess::runRoll), frozen or granular cargo, with a
+// progress line on stderr, Ctrl-C cancellation and a summary on stdout.
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
 
+#include "bulkshift/assess/case_io.hpp"
+#include "bulkshift/assess/roll.hpp"
+#include "bulkshift/core/diagnostics.hpp"
+#include "bulkshift/core/vec.hpp"
+#include "cli_util.hpp"
 #include "commands.hpp"
+#include "signals.hpp"
+#include "terminal_progress.hpp"
 
 namespace bulkshift::cli {
 
-void defineRoll(CommandOptions& opts) { (void)opts; }
+void defineRoll(CommandOptions& opts) {
+  opts.visible.add_options()
+      ("out", po::value<std::string>()->value_name("DIR")->required(), "output folder (created if missing)")
+      ("cargo", po::value<std::string>()->value_name("frozen|granular"), "cargo model (overrides /cargo/mode)")
+      ("omega", po::value<double>()->value_name("W"), "wave frequency, rad/s (overrides /wave/omega_rad_per_s)")
+      ("amplitude", po::value<double>()->value_name("A"), "wave amplitude, m (overrides /wave/amplitude_m)")
+      ("duration", po::value<double>()->value_name("T"), "simulated time, s (overrides /roll/duration_s)")
+      ("critical-amplitude", po::bool_switch(), "also find the critical wave amplitude at this frequency (M3)")
+      ("threads", po::value<int>()->value_name("N"), "threads (overrides /solver/threads)")
+      ("set", po::value<std::vector<std::string>>()->value_name("POINTER=VALUE")->composing(),
+       "edit the case before it is read, e.g. --set /roll/damping_ratio=0.01 (repeatable)")
+      ("json", po::value<std::string>()->value_name("FILE"), "also write result.json to FILE");
+  opts.hidden.add_options()("case", po::value<std::string>(), "case file");
+  opts.positional.add("case", 1);
+}
+
+namespace {
+std::string deg(double rad, const char* f = "%.2f") {
+  if (!std::isfinite(rad)) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, f, rad * core::kRadToDeg);
+  return b;
+}
+}  // namespace
 
 int runRoll(const po::variables_map& vm) {
-  (void)vm;
-  std::fprintf(stderr, "bulkshift: 'roll' is not available yet\n");
-  return 1;
+  CaseArgs args = caseArgs(vm);
+  // The option overrides become edits of the case, so the result's case_document is the case as run.
+  if (vm.count("cargo")) {
+    const std::string c = vm["cargo"].as<std::string>();
+    if (c != "frozen" && c != "granular") throw UsageError("--cargo: expected one of frozen|granular, got \"" + c + "\"");
+    args.sets.push_back("/cargo/mode=\"" + c + "\"");
+  }
+  auto number = [&](const char* opt, const char* pointer, NumberRule rule) {
+    if (!vm.count(opt)) return;
+    const double v = checkNumber(opt, vm[opt].as<double>(), rule);
+    char b[64];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    args.sets.push_back(std::string(pointer) + "=" + b);
+  };
+  number("omega", "/wave/omega_rad_per_s", {NumberRule::Kind::Positive});
+  number("amplitude", "/wave/amplitude_m", {NumberRule::Kind::NonNegative});
+  number("duration", "/roll/duration_s", {NumberRule::Kind::Positive});
+  int threads = 0;
+  if (vm.count("threads")) threads = checkInteger("threads", vm["threads"].as<int>(), 1);
+  if (threads > 0) args.sets.push_back("/solver/threads=" + std::to_string(threads));
+  if (vm["critical-amplitude"].as<bool>()) args.sets.push_back("/margins/critical_amplitude/enabled=true");
+
+  assess::RollRequest req = assess::loadRollCase(args.casePath, args.sets);
+  req.outDir = args.outDir;
+
+  assess::CancelToken cancel;
+  assess::RollResult r;
+  {
+    const SignalCancel signals(cancel);
+    TerminalProgress progress;
+    try {
+      r = assess::runRoll(req, progress, cancel);
+    } catch (const assess::Cancelled&) {
+      progress.finish();
+      std::fprintf(stderr, "bulkshift: cancelled; nothing of this run is written\n");
+      return kExitCancelled;
+    }
+  }
+  const auto& s = r.series;
+  const auto& x = r.response;
+  std::printf("roll: %s cargo, w = %g rad/s, A = %g m, %g s, %s\n",
+              req.cargo == assess::CargoMode::Granular ? "granular" : "frozen", req.wave.omega, req.wave.amplitude,
+              s.samples.empty() ? 0.0 : s.samples.back().t, args.casePath.c_str());
+  std::printf("vessel: displacement %.4g kg, draft %.4g m, KG %.4g m, GM %.4g m, w_n %.4g rad/s, limit %s deg (%s)\n",
+              r.displacement, r.draft, r.kgTotal, r.gm, r.naturalFrequency, deg(r.limitAngle).c_str(),
+              r.limitName.empty() ? "none" : r.limitName.c_str());
+  std::printf("max |roll| %s deg, mean amplitude %s deg, bias %s deg (window %.1f-%.1f s, %d cycles)\n",
+              deg(s.maxAbsRoll).c_str(), deg(x.meanAmplitude).c_str(), deg(x.bias).c_str(), x.windowStart, x.windowEnd,
+              x.cycles);
+  std::printf("frequencies (rad/s):");
+  for (const auto& p : x.peaks) std::printf(" %.3f (%s deg)", p.omega, deg(p.amplitude).c_str());
+  std::printf("\n");
+  if (s.capsized)
+    std::printf("CAPSIZED at t = %.3f s (|phi| passed %s deg)\n", s.capsizeTime, deg(r.limitAngle).c_str());
+  else
+    std::printf("no capsize\n");
+  std::printf("cargo CoM shift (%.4g, %.4g) m, heel it leaves %s deg, moving fraction %.3f\n", x.comShift.x(),
+              x.comShift.y(), r.residual.found ? deg(r.residual.heel).c_str() : "(none below the limit)", x.movingFraction);
+  std::printf("M1 residual area %.4g m rad (required %.4g), margin %.3f; M2 min energy margin %.3f\n",
+              r.residual.residualArea, r.residual.requiredArea, r.residual.margin, s.minEnergyMargin);
+  if (r.critical) {
+    if (r.critical->found)
+      std::printf("M3 critical amplitude at %g rad/s: %.4g m (safe at %.4g m), %d runs\n", r.critical->omega,
+                  r.critical->amplitude, r.critical->lowerBound, r.critical->runs);
+    else
+      std::printf("M3: no capsize up to %.4g m at %g rad/s (%d runs)\n", req.critical.aMax, r.critical->omega,
+                  r.critical->runs);
+  }
+  std::printf("energy residual %.3g of the work put in; %llu steps of %.3g s, %.1f s\n", s.energyResidualFraction,
+              static_cast<unsigned long long>(s.steps), s.timeStep, r.wallSeconds);
+  std::printf("result    %s\n", (std::filesystem::path(args.outDir) / "result.json").string().c_str());
+  std::fflush(stdout);
+  for (const auto& w : r.warnings) std::fprintf(stderr, "bulkshift: warning: %s\n", w.c_str());
+  if (!args.jsonPath.empty()) writeJsonFile(args.jsonPath, r.toJson());
+  return kExitOk;
 }
 
 }  // namespace bulkshift::cli

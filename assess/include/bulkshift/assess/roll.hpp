@@ -26,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bulkshift/assess/hull.hpp"
 #include "bulkshift/assess/progress.hpp"
 #include "bulkshift/core/model.hpp"
 #include "bulkshift/core/packing.hpp"
@@ -255,5 +256,70 @@ struct CriticalAmplitude {
 CriticalAmplitude criticalAmplitude(double omega, const std::function<bool(double a, double phase)>& capsizes,
                                     const CriticalAmplitudeSpec& spec, ProgressSink& progress,
                                     const CancelToken& cancel);
+
+}  // namespace bulkshift::assess
+
+// ---- roll cases and the service (roll_case.cpp; docs/roll.md, "Case file") ---------------
+namespace bulkshift::assess {
+
+enum class CargoMode { Frozen, Granular };
+enum class FrozenModel {
+  Block,    ///< the hold polygon below the fill height, uniform density (no pour; cheap)
+  Packing,  ///< the rigid equivalent of the poured and settled packing (same as granular)
+};
+enum class LimitKind { Smallest, Downflooding, DeckEdge, VanishingStability, Angle, None };
+
+struct RollRequest {
+  Vessel vessel;
+  std::size_t hold = 0;                 ///< index into vessel.holds
+  core::WorldSpec world;                ///< the cargo DEM (container replaced by the hold)
+  core::PackingSpec packing;
+  CargoMode cargo = CargoMode::Granular;
+  FrozenModel frozenModel = FrozenModel::Block;
+  std::optional<double> cargoMass;      ///< kg; default: the design-draft displacement minus the hull
+  bool sliceScaling = false;            ///< true: S = hold length / slice thickness (mass follows)
+  RollAxis axis = RollAxis::FixedAxis;
+  RollCoefficients coefficients;        ///< the vessel's, with the case's overrides
+  LimitKind limit = LimitKind::Smallest;
+  double limitAngle = 0.0;              ///< rad, LimitKind::Angle
+  Excitation wave;                      ///< omega, amplitude, phase, ramp (the rest is derived)
+  RollRunSettings run;
+  SteadyStateRule steady;
+  double lengthScale = 1.0;             ///< Froude scale of a model for M1 (full scale 1)
+  bool criticalAmplitude = false;       ///< run M3 at the wave frequency
+  CriticalAmplitudeSpec critical;
+  double csvInterval = 0.01;            ///< s
+  std::string caseFile;
+  nlohmann::json document;              ///< after --set edits
+  std::string outDir;                   ///< "" : write nothing
+};
+
+RollRequest parseRollCase(const nlohmann::json& doc, const std::string& file, const std::string& baseDir);
+RollRequest loadRollCase(const std::string& path, const std::vector<std::string>& sets = {});
+
+struct RollResult {
+  RollRequest request;
+  double displacement = 0.0, draft = 0.0, gm = 0.0, kgTotal = 0.0;  ///< kg, m
+  double hullInertia = 0.0;            ///< kg m^2 about O
+  double b1 = 0.0, b2 = 0.0, addedInertia = 0.0, r = 1.0;
+  double naturalFrequency = 0.0;       ///< rad/s, linear: sqrt(K / It)
+  double limitAngle = 0.0;             ///< rad
+  std::string limitName;
+  double sliceScale = 0.0;             ///< S (granular / packing), 0 for a block
+  std::size_t particles = 0;
+  RollSeries series;
+  RollResponse response;
+  ResidualStability residual;          ///< M1 after the simulated shift
+  std::optional<CriticalAmplitude> critical;  ///< M3
+  double wallSeconds = 0.0;
+  std::vector<std::string> warnings;
+  nlohmann::json toJson() const;
+};
+
+/// Runs one case (frozen or granular); writes into req.outDir if set: roll.csv,
+/// roll_history.svg, energy.svg, result.json (atomic). Throws core::InputError, core::RunError,
+/// Cancelled.
+RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelToken& cancel);
+void writeRollOutputs(const RollResult& r, const std::string& dir);
 
 }  // namespace bulkshift::assess

@@ -1,0 +1,503 @@
+// Roll cases: the JSON file (vessel reference, cargo, wave, roll settings, margins), the
+// glue between the Vessel (hull.hpp) and the roll dynamics (roll.hpp), and runRoll.
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "../json_util.hpp"
+#include "bulkshift/assess/case_io.hpp"
+#include "bulkshift/assess/roll.hpp"
+#include "bulkshift/core/diagnostics.hpp"
+
+namespace bulkshift::assess {
+
+namespace fs = std::filesystem;
+using core::kDegToRad;
+using core::kPi;
+using detail::json;
+using detail::ObjectReader;
+using detail::Range;
+using detail::Reporter;
+
+namespace {
+
+constexpr const char* kRollSchema = "bulkshift.roll/1";
+
+bool degrees(ObjectReader& r, std::string_view key, double& rad, const Range& range) {
+  double d = rad / kDegToRad;
+  if (!r.number(key, d, range)) return false;
+  rad = d * kDegToRad;
+  return true;
+}
+
+void readCoefficients(ObjectReader& r, RollCoefficients& c) {
+  auto opt = [&](std::string_view key, std::optional<double>& out, const Range& range) {
+    std::optional<double> v;
+    if (r.number(key, v, range) && v) out = v;
+  };
+  opt("added_inertia_kg_m2", c.addedInertia, Range::ge(0));
+  std::optional<double> b1, zeta;
+  r.number("linear_damping_n_m_s_per_rad", b1, Range::ge(0));
+  r.number("damping_ratio", zeta, Range::between(0, true, 1, false));
+  if (b1 && zeta) {
+    r.reporter().expected(r.pointer("damping_ratio"), "nothing (linear_damping_n_m_s_per_rad is given; give one of the two)",
+                          r.get("damping_ratio"));
+  } else if (b1) {
+    c.linearDamping = b1;
+    c.dampingRatio.reset();
+  } else if (zeta) {
+    c.dampingRatio = zeta;
+    c.linearDamping.reset();
+  }
+  opt("quadratic_damping_n_m_s2_per_rad2", c.quadraticDamping, Range::ge(0));
+  opt("wave_slope_coefficient", c.waveSlopeCoefficient, Range::gt(0));
+}
+
+void readRoll(const Reporter& rep, const json* node, RollRequest& q) {
+  ObjectReader r(rep, node, "/roll",
+                 {"axis", "limit", "limit_deg", "added_inertia_kg_m2", "linear_damping_n_m_s_per_rad", "damping_ratio",
+                  "quadratic_damping_n_m_s2_per_rad2", "wave_slope_coefficient", "duration_s", "time_step_s",
+                  "initial_heel_deg", "initial_rate_deg_per_s", "sample_interval_s", "steady_periods",
+                  "stop_at_capsize"},
+                 "a roll object");
+  if (!r.ok()) return;
+  if (const json* v = r.get("axis")) {
+    if (*v == "fixed") q.axis = RollAxis::FixedAxis;
+    else if (*v == "free_floating") q.axis = RollAxis::FreeFloating;
+    else rep.expected(r.pointer("axis"), "one of \"fixed\", \"free_floating\"", v);
+  }
+  if (const json* v = r.get("limit")) {
+    if (*v == "smallest") q.limit = LimitKind::Smallest;
+    else if (*v == "downflooding") q.limit = LimitKind::Downflooding;
+    else if (*v == "deck_edge") q.limit = LimitKind::DeckEdge;
+    else if (*v == "vanishing_stability") q.limit = LimitKind::VanishingStability;
+    else if (*v == "angle") q.limit = LimitKind::Angle;
+    else if (*v == "none") q.limit = LimitKind::None;
+    else
+      rep.expected(r.pointer("limit"),
+                   "one of \"smallest\", \"downflooding\", \"deck_edge\", \"vanishing_stability\", \"angle\", \"none\"", v);
+  }
+  if (q.limit == LimitKind::Angle) {
+    if (!r.has("limit_deg")) rep.expected(r.pointer("limit_deg"), "a number in (0, 180] (limit is \"angle\")", nullptr);
+    else degrees(r, "limit_deg", q.limitAngle, Range::between(0, false, 180, true));
+  } else {
+    r.reject("limit_deg", "limit is not \"angle\"");
+  }
+  readCoefficients(r, q.coefficients);
+  r.number("duration_s", q.run.duration, Range::gt(0));
+  r.number("time_step_s", q.run.timeStep, Range::ge(0));
+  degrees(r, "initial_heel_deg", q.run.phi0, Range::between(-90, true, 90, true));
+  degrees(r, "initial_rate_deg_per_s", q.run.rate0, Range::any());
+  r.number("sample_interval_s", q.run.sampleInterval, Range::gt(0));
+  r.number("steady_periods", q.steady.periods, Range::gt(0));
+  r.boolean("stop_at_capsize", q.run.stopAtCapsize);
+}
+
+void readWave(const Reporter& rep, const json* node, RollRequest& q) {
+  ObjectReader r(rep, node, "/wave", {"omega_rad_per_s", "amplitude_m", "phase_deg", "ramp_s"}, "a wave object");
+  if (!r.ok()) return;
+  r.number("omega_rad_per_s", q.wave.omega, Range::gt(0));
+  r.number("amplitude_m", q.wave.amplitude, Range::ge(0));
+  degrees(r, "phase_deg", q.wave.phase, Range::any());
+  r.number("ramp_s", q.wave.rampTime, Range::ge(0));
+}
+
+void readMargins(const Reporter& rep, const json* node, RollRequest& q) {
+  ObjectReader r(rep, node, "/margins", {"length_scale", "critical_amplitude"}, "a margins object");
+  if (!r.ok()) return;
+  r.number("length_scale", q.lengthScale, Range::gt(0));
+  ObjectReader c(rep, r.get("critical_amplitude"), "/margins/critical_amplitude",
+                 {"enabled", "a_min_m", "a_max_m", "scan_points", "tolerance_m", "duration_s", "phases_deg"},
+                 "a critical_amplitude object");
+  if (!c.ok()) return;
+  auto& s = q.critical;
+  c.boolean("enabled", q.criticalAmplitude);
+  c.number("a_min_m", s.aMin, Range::gt(0));
+  c.number("a_max_m", s.aMax, Range::gt(0));
+  if (s.aMax <= s.aMin)
+    rep.expected(c.pointer("a_max_m"), "a number > a_min_m (" + detail::formatNumber(s.aMin) + ")", c.get("a_max_m"));
+  c.integer("scan_points", s.scanPoints, 2, 1000);
+  c.number("tolerance_m", s.tolerance, Range::gt(0));
+  c.number("duration_s", s.duration, Range::gt(0));
+  if (const json* v = c.get("phases_deg")) {
+    std::vector<double> ph;
+    bool good = v->is_array() && !v->empty();
+    if (good)
+      for (const auto& e : *v) {
+        if (!e.is_number() || !std::isfinite(e.get<double>())) good = false;
+        else ph.push_back(e.get<double>() * kDegToRad);
+      }
+    if (good) s.phases = ph;
+    else rep.expected(c.pointer("phases_deg"), "a non-empty array of numbers (deg)", v);
+  }
+}
+
+void readCargo(const Reporter& rep, const json* node, RollRequest& q, bool& frozenModelGiven) {
+  ObjectReader r(rep, node, "/cargo", {"mode", "mass_kg", "scaling", "frozen_model"}, "a cargo object");
+  if (!r.ok()) return;
+  if (const json* v = r.get("mode")) {
+    if (*v == "granular") q.cargo = CargoMode::Granular;
+    else if (*v == "frozen") q.cargo = CargoMode::Frozen;
+    else rep.expected(r.pointer("mode"), "one of \"granular\", \"frozen\"", v);
+  }
+  std::optional<double> m;
+  if (r.number("mass_kg", m, Range::gt(0)) && m) q.cargoMass = m;
+  if (const json* v = r.get("scaling")) {
+    if (*v == "mass") q.sliceScaling = false;
+    else if (*v == "slice_thickness") q.sliceScaling = true;
+    else rep.expected(r.pointer("scaling"), "one of \"mass\", \"slice_thickness\"", v);
+  }
+  if (q.sliceScaling && q.cargoMass)
+    rep.expected(r.pointer("mass_kg"), "nothing (scaling \"slice_thickness\" sets the mass from the packing)",
+                 r.get("mass_kg"));
+  if (const json* v = r.get("frozen_model")) {
+    frozenModelGiven = true;
+    if (*v == "block") q.frozenModel = FrozenModel::Block;
+    else if (*v == "packing") q.frozenModel = FrozenModel::Packing;
+    else rep.expected(r.pointer("frozen_model"), "one of \"block\", \"packing\"", v);
+  }
+}
+
+/// Area, centroid and polar second moment about `o` of a polygon (shoelace).
+void polygonMoments(const std::vector<Vec2>& p, const Vec2& o, double& area, Vec2& centroid, double& polar) {
+  area = 0.0;
+  double cx = 0, cy = 0, ixx = 0, iyy = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Vec2 a = p[k] - o, b = p[(k + 1) % p.size()] - o;
+    const double c = a.x() * b.y() - b.x() * a.y();
+    area += 0.5 * c;
+    cx += (a.x() + b.x()) * c;
+    cy += (a.y() + b.y()) * c;
+    ixx += (a.y() * a.y() + a.y() * b.y() + b.y() * b.y()) * c;
+    iyy += (a.x() * a.x() + a.x() * b.x() + b.x() * b.x()) * c;
+  }
+  centroid = area != 0 ? Vec2(cx / (6 * area), cy / (6 * area)) : Vec2(0, 0);
+  polar = (ixx + iyy) / 12.0;
+  if (area < 0) {
+    area = -area;
+    polar = -polar;
+  }
+}
+
+std::vector<Vec2> clipBelow(const std::vector<Vec2>& poly, double h) {
+  std::vector<Vec2> out;
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    const Vec2& a = poly[k];
+    const Vec2& b = poly[(k + 1) % poly.size()];
+    const bool ina = a.y() <= h, inb = b.y() <= h;
+    if (ina) out.push_back(a);
+    if (ina != inb) out.push_back(a + (h - a.y()) / (b.y() - a.y()) * (b - a));
+  }
+  return out;
+}
+
+double holdBottom(const Hold& h) {
+  double y = 1e300;
+  for (const auto& p : h.polygon) y = std::min(y, p.y());
+  return y;
+}
+double holdTop(const Hold& h) {
+  double y = -1e300;
+  for (const auto& p : h.polygon) y = std::max(y, p.y());
+  return y;
+}
+
+}  // namespace
+
+RollRequest parseRollCase(const nlohmann::json& doc, const std::string& file, const std::string& baseDir) {
+  RollRequest q;
+  core::Diagnostics diag;
+  const Reporter rep{file, &diag};
+  q.caseFile = file;
+  q.document = doc;
+  if (!doc.is_object()) {
+    rep.expected("", "a roll case object", &doc);
+    throw core::InputError(std::move(diag));
+  }
+  static const std::vector<std::string_view> own{"schema", "description", "vessel", "hold", "cargo", "wave", "roll", "margins"};
+  static const std::vector<std::string_view> dem{"material", "wall_material", "contact", "particles", "solver", "fill", "output"};
+  std::vector<std::string_view> known = own;
+  known.insert(known.end(), dem.begin(), dem.end());
+  {
+    ObjectReader top(rep, &doc, "", known, "a roll case object");
+    if (const json* v = top.get("schema"); v && (!v->is_string() || *v != kRollSchema))
+      rep.expected("/schema", json(kRollSchema).dump(), v);
+    std::string ignored;
+    top.string("description", ignored, false, false);
+  }
+  // The vessel.
+  bool vesselOk = false;
+  if (const auto it = doc.find("vessel"); it == doc.end() || !it->is_string() || it->get<std::string>().empty()) {
+    rep.expected("/vessel", "the vessel file name (relative to the case file)", it == doc.end() ? nullptr : &*it);
+  } else {
+    fs::path p = it->get<std::string>();
+    if (p.is_relative()) p = fs::path(baseDir) / p;
+    try {
+      q.vessel = loadVessel(p.string());
+      vesselOk = true;
+    } catch (const core::InputError& e) {
+      diag.append(e.diagnostics());
+    }
+  }
+  if (vesselOk) {
+    q.coefficients = q.vessel.roll;
+    if (q.vessel.holds.empty()) rep.error("/vessel", "the vessel " + q.vessel.source + " has no hold for the cargo");
+  }
+  if (const auto it = doc.find("hold"); it != doc.end() && vesselOk && !q.vessel.holds.empty()) {
+    bool found = false;
+    if (it->is_string()) {
+      for (std::size_t k = 0; k < q.vessel.holds.size(); ++k)
+        if (q.vessel.holds[k].name == it->get<std::string>()) {
+          q.hold = k;
+          found = true;
+        }
+    } else if (it->is_number_integer() && it->get<long long>() >= 0 &&
+               it->get<long long>() < static_cast<long long>(q.vessel.holds.size())) {
+      q.hold = static_cast<std::size_t>(it->get<long long>());
+      found = true;
+    }
+    if (!found) {
+      std::string names;
+      for (const auto& h : q.vessel.holds) names += (names.empty() ? "\"" : ", \"") + h.name + "\"";
+      rep.expected("/hold", "a hold name of the vessel (" + names + ") or an index 0.." +
+                                std::to_string(q.vessel.holds.size() - 1), &*it);
+    }
+  }
+  bool frozenModelGiven = false;
+  readCargo(rep, doc.contains("cargo") ? &doc["cargo"] : nullptr, q, frozenModelGiven);
+  readWave(rep, doc.contains("wave") ? &doc["wave"] : nullptr, q);
+  readRoll(rep, doc.contains("roll") ? &doc["roll"] : nullptr, q);
+  readMargins(rep, doc.contains("margins") ? &doc["margins"] : nullptr, q);
+  // The DEM part through the pour-case reader (same keys, same messages).
+  json rest = json::object();
+  for (auto it = doc.begin(); it != doc.end(); ++it)
+    if (std::find(dem.begin(), dem.end(), it.key()) != dem.end()) rest[it.key()] = it.value();
+  try {
+    const CaseSpec c = parseCase(rest, file, baseDir);
+    q.world = c.world;
+    q.packing = c.packing;
+    q.csvInterval = c.output.csvInterval;
+  } catch (const core::InputError& e) {
+    diag.append(e.diagnostics());
+  }
+  if (!frozenModelGiven) q.frozenModel = q.packing.fillHeight > 0.0 ? FrozenModel::Block : FrozenModel::Packing;
+  if (q.frozenModel == FrozenModel::Block && !(q.packing.fillHeight > 0.0) && doc.contains("fill"))
+    rep.expected("/fill/height_m", "a fill height (cargo.frozen_model \"block\" needs it)", nullptr);
+  if (vesselOk && !q.vessel.holds.empty() && q.packing.fillHeight > 0.0) {
+    const Hold& h = q.vessel.holds[q.hold];
+    if (q.packing.fillHeight > holdTop(h) - holdBottom(h) + 1e-12)
+      rep.expected("/fill/height_m", "a height within the hold \"" + h.name + "\" (" +
+                                         detail::formatNumber(holdTop(h) - holdBottom(h)) + " m)",
+                   &doc["fill"]["height_m"]);
+  }
+  if (diag.hasErrors()) throw core::InputError(std::move(diag));
+  return q;
+}
+
+RollRequest loadRollCase(const std::string& path, const std::vector<std::string>& sets) {
+  json doc = loadJsonDocument(path);
+  applySets(doc, sets, path);
+  return parseRollCase(doc, path, fs::path(path).parent_path().string());
+}
+
+// ---- the service ------------------------------------------------------------------------------
+
+RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelToken& cancel) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RollResult res;
+  res.request = req;
+  const Vessel& v = req.vessel;
+  const double g = v.gravity;
+  const Hold& hold = v.holds.at(req.hold);
+  auto warn = [&](const std::string& w) {
+    res.warnings.push_back(w);
+    progress.warning(w);
+  };
+  core::Diagnostics bad;
+  if (req.wave.amplitude > 0.0 && !(req.wave.omega > 0.0))
+    bad.error(detail::locate(req.caseFile, "/wave/omega_rad_per_s"), "expected a wave frequency > 0 (an amplitude is given)");
+  if (bad.hasErrors()) throw core::InputError(bad);
+
+  // Cargo mass: given, or what brings the vessel to its design draft.
+  double cargoMass = 0.0;
+  if (req.cargoMass) cargoMass = *req.cargoMass;
+  else if (!req.sliceScaling) {
+    const double designDisp = v.massPerArea() * immersedSection(v.hull, v.draft, 0.0, 0.0).area;
+    cargoMass = designDisp - v.hullMass;
+    if (!(cargoMass > 0.0)) {
+      core::Diagnostics d;
+      d.error(detail::locate(req.caseFile, "/cargo/mass_kg"),
+              "expected a cargo mass: the vessel's hull mass already reaches its design draft");
+      throw core::InputError(d);
+    }
+  }
+
+  // A provisional O for the DEM pivot: the draft for hull + cargo (the slice-thickness
+  // scaling only knows the mass after the pour: O is then fixed from it below, before the
+  // roll starts).
+  const bool needPour = req.cargo == CargoMode::Granular || req.frozenModel == FrozenModel::Packing;
+  RigidCargo cargo;
+  GranularCargo gran;
+  double draft = cargoMass > 0 ? draftForDisplacement(v, v.hullMass + cargoMass) : v.draft;
+  auto holdWorld = [&](double t) {
+    core::WorldSpec w = req.world;
+    core::Polyline pl;
+    pl.points = hold.polygon;
+    pl.closed = true;
+    pl.name = hold.name.empty() ? "hold" : hold.name;
+    w.container.walls = {pl};
+    w.container.interior = hold.polygon;
+    w.container.pivot = {0.0, t};
+    w.container.wallMaterial = 1;
+    w.gravity = {0.0, -g};
+    return w;
+  };
+  if (needPour) {
+    core::PackingSpec ps = req.packing;
+    gran.fill(holdWorld(draft), ps, req.sliceScaling ? 0.0 : cargoMass, hold.length, progress, cancel);
+    if (req.sliceScaling) {
+      cargoMass = gran.scale * core::totalMass(gran.state);
+      const double d2 = draftForDisplacement(v, v.hullMass + cargoMass);
+      // Move the world so that its origin is the new O (a translation: the packing is unchanged).
+      const double dy = draft - d2;
+      core::State& s = gran.state;
+      for (std::size_t k = 0; k < s.size(); ++k) s.y[k] += dy;
+      // The pivot is part of the compiled model: recompile with the new O and a fresh workspace.
+      gran.model = core::compile(holdWorld(d2));
+      gran.ws = core::makeWorkspace(*gran.model);
+      s.forcesValid = false;
+      draft = d2;
+    }
+    cargo = gran.rigidEquivalent();
+    res.sliceScale = gran.scale;
+    res.particles = gran.state.size();
+  } else {
+    const std::vector<Vec2> below = clipBelow(hold.polygon, holdBottom(hold) + req.packing.fillHeight);
+    double area = 0, polar = 0;
+    Vec2 c{0, 0};
+    polygonMoments(below, {0.0, draft}, area, c, polar);
+    cargo.mass = cargoMass;
+    cargo.com = c;
+    cargo.inertia = area > 0 ? cargoMass * polar / area : 0.0;
+  }
+  const double disp = v.hullMass + cargoMass;
+  res.displacement = disp;
+  res.draft = draft;
+  if (v.kg && std::abs(draft - v.draft) > 0.01 * v.draft)
+    warn("the calm draft for hull + cargo (" + detail::formatNumber(draft) + " m) differs from the vessel's draft_m (" +
+         detail::formatNumber(v.draft) + " m) by more than 1 %");
+  const Vec2 O{0.0, draft};
+  const Vec2 gTotal = (v.hullMass * v.hullCentreOfGravity + cargoMass * (cargo.com + O)) / disp;
+  res.kgTotal = gTotal.y();
+  const GzCurve gz = gzCurve(v, disp, gTotal.y());
+  res.gm = gz.gm;
+
+  HullRoll hull;
+  hull.inertia = v.hullInertiaAbout(O);
+  res.hullInertia = hull.inertia;
+  const RollAxis axis = req.axis;
+  hull.restoring = [&v, axis, disp](double p) { return hullRestoringMoment(v, p, axis, disp); };
+  const RollCoefficients& rc = req.coefficients;
+  hull.addedInertia = rc.addedInertia.value_or(0.0);
+  hull.b2 = rc.quadraticDamping.value_or(0.0);
+  const double itAll = hull.inertia + hull.addedInertia + cargo.inertia;
+  const RestoringMoment totalIntact = [&](double p) { return hull.restoring(p) - cargo.weightMoment(p, g); };
+  const double k = linearStiffness(totalIntact);
+  if (rc.linearDamping) hull.b1 = *rc.linearDamping;
+  else if (rc.dampingRatio) hull.b1 = dampingFromRatio(*rc.dampingRatio, k, itAll);
+  res.b1 = hull.b1;
+  res.b2 = hull.b2;
+  res.addedInertia = hull.addedInertia;
+  res.naturalFrequency = k > 0 ? std::sqrt(k / itAll) : 0.0;
+  if (!(k > 0)) warn("the loaded vessel has no positive initial stiffness (GM " + detail::formatNumber(res.gm) + " m)");
+
+  Excitation wave = req.wave;
+  wave.displacement = disp;
+  wave.gm = res.gm;
+  wave.r = rc.waveSlopeCoefficient.value_or(1.0);
+  wave.gravity = g;
+  res.r = wave.r;
+
+  // The limiting angle, from the hydrostatics of the formulation in use.
+  const CriticalAngles& ca = axis == RollAxis::FixedAxis ? gz.fixedAxis : gz.freeFloating;
+  auto pick = [&](LimitKind kind) -> std::optional<std::pair<double, std::string>> {
+    switch (kind) {
+      case LimitKind::Downflooding:
+        if (ca.downflooding) return std::make_pair(*ca.downflooding, "downflooding (" + ca.downfloodingPoint + ")");
+        return std::nullopt;
+      case LimitKind::DeckEdge:
+        if (ca.deckEdgeImmersion) return std::make_pair(*ca.deckEdgeImmersion, std::string("deck-edge immersion"));
+        return std::nullopt;
+      case LimitKind::VanishingStability:
+        if (ca.vanishingStability) return std::make_pair(*ca.vanishingStability, std::string("vanishing stability"));
+        return std::nullopt;
+      default: return std::nullopt;
+    }
+  };
+  if (req.limit == LimitKind::Angle) {
+    res.limitAngle = req.limitAngle;
+    res.limitName = "given angle";
+  } else if (req.limit == LimitKind::Smallest) {
+    for (LimitKind kk : {LimitKind::Downflooding, LimitKind::DeckEdge, LimitKind::VanishingStability})
+      if (auto p = pick(kk); p && (res.limitAngle == 0.0 || p->first < res.limitAngle)) {
+        res.limitAngle = p->first;
+        res.limitName = p->second;
+      }
+    if (res.limitAngle == 0.0) warn("no limiting angle (no downflooding point, deck edge or vanishing stability up to 180 deg): capsize is never detected");
+  } else if (req.limit != LimitKind::None) {
+    if (auto p = pick(req.limit)) {
+      res.limitAngle = p->first;
+      res.limitName = p->second;
+    } else {
+      core::Diagnostics d;
+      d.error(detail::locate(req.caseFile, "/roll/limit"), "expected a limit the vessel has: this angle is not reached up to 180 deg");
+      throw core::InputError(d);
+    }
+  }
+
+  RollRunSettings set = req.run;
+  set.limitAngle = res.limitAngle;
+  GranularCargo* gp = req.cargo == CargoMode::Granular ? &gran : nullptr;
+  // The settled packing, for the critical-amplitude runs (each starts from it).
+  const core::State packed = req.criticalAmplitude && gp ? gran.state : core::State{};
+  res.series = simulateRoll(hull, wave, cargo, gp, set, progress, cancel, g);
+  res.response = analyseResponse(res.series, wave.omega, req.steady);
+  res.residual = residualStability(totalIntact, disp, cargoMass, res.response.comShift, res.limitAngle, req.lengthScale, g);
+  res.response.shiftHeel = res.residual.heel;
+
+  if (req.criticalAmplitude) {
+    if (req.cargo == CargoMode::Granular)
+      warn("critical amplitude with granular cargo: every bisection step is a full DEM run from the same packing");
+    CriticalAmplitudeSpec cs = req.critical;
+    auto caps = [&](double a, double phase) {
+      Excitation w = wave;
+      w.amplitude = a;
+      w.phase = phase;
+      RollRunSettings s2 = set;
+      s2.duration = cs.duration;
+      s2.stopAtCapsize = true;
+      s2.phi0 = 0.0;
+      s2.rate0 = 0.0;
+      NullProgress quiet;
+      if (gp) {
+        GranularCargo g2;
+        g2.model = gran.model;
+        g2.state = packed;
+        g2.ws = core::makeWorkspace(*g2.model);
+        g2.state.forcesValid = false;
+        g2.scale = gran.scale;
+        g2.motionSpeed = gran.motionSpeed;
+        return simulateRoll(hull, w, cargo, &g2, s2, quiet, cancel, g).capsized;
+      }
+      return simulateRoll(hull, w, cargo, nullptr, s2, quiet, cancel, g).capsized;
+    };
+    if (res.limitAngle > 0.0) res.critical = criticalAmplitude(wave.omega, caps, cs, progress, cancel);
+    else warn("critical amplitude skipped: no limiting angle");
+  }
+  res.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!req.outDir.empty()) writeRollOutputs(res, req.outDir);
+  return res;
+}
+
+}  // namespace bulkshift::assess
