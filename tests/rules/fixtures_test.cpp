@@ -172,3 +172,17 @@ TEST(RuleFixtures, BadFactsAreRejectedWithTheirPointer) {
     EXPECT_NE(m.find("/holds/0/cargo.tml_pct: is not a number"), std::string::npos) << m;
   }
 }
+
+TEST(RuleFixtures, HoldRulesWithoutHoldsAreManualNotSilent) {
+  const auto& cat = shipped();
+  FactSheet s;
+  s.setNumber("ship.length_m", 180, "m");
+  const auto fs = evaluate(cat, s);
+  const Finding* f = find(fs, "imsbc.5.3.3.trim_30_35", "(no hold)");
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->verdict, Verdict::Manual);
+  const Finding* g = find(fs, "is2008.a2.2.4.gm0", "ship");
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->verdict, Verdict::Manual);
+  EXPECT_EQ(g->missing, std::vector<std::string>{"ship.gm0_m"});
+}
