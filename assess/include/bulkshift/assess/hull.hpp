@@ -234,5 +234,10 @@ double gzAt(const Vessel& v, double phi, RollAxis axis, double displacementKg, c
 
 /// The hydrostatics command's JSON (docs/hydrostatics.md lists the keys and units).
 nlohmann::json gzCurveToJson(const Vessel& v, const GzCurve& c);
+/// An SVG plot of both GZ curves against heel (deg), with markers at the free-floating
+/// critical angles.
+std::string gzCurveSvg(const Vessel& v, const GzCurve& c);
+/// The displacement (kg) of the vessel at its calm draft Vessel::draft.
+double designDisplacement(const Vessel& v);
 
 }  // namespace bulkshift::assess
