@@ -128,7 +128,8 @@ int runHydrostatics(const po::variables_map& vm) {
   for (const auto& p : c.points) {
     const double d = p.heel * core::kRadToDeg;
     if (std::fabs(d / 10.0 - std::round(d / 10.0)) > 1e-9) continue;  // every 10 deg
-    std::printf("%-10.1f %-14.6g %-14.6g %.4g\n", d, p.gzFree, p.gzFixed, p.axisReactionFraction);
+    // + 0.0 prints a negative zero as 0.
+    std::printf("%-10.1f %-14.6g %-14.6g %.4g\n", d, p.gzFree + 0.0, p.gzFixed + 0.0, p.axisReactionFraction + 0.0);
   }
   std::fflush(stdout);
 
