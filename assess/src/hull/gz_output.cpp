@@ -1,4 +1,5 @@
 // The GZ plot of the hydrostatics command (both formulations, critical-angle markers).
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -44,8 +45,13 @@ std::string gzCurveSvg(const Vessel& v, const GzCurve& c) {
     if (x) plot.markers.push_back({*x * core::kRadToDeg, label(what, *x), color});
   };
   mark(a.bilgeEmergence, "bilge", "#2ca02c");
-  mark(a.deckEdgeImmersion, "deck edge", "#9467bd");
-  mark(a.downflooding, "downflooding", "#ff7f0e");
+  // One marker when the deck edge is the downflooding point (an open hold at deck level).
+  if (a.deckEdgeImmersion && a.downflooding && std::fabs(*a.deckEdgeImmersion - *a.downflooding) < 1e-9) {
+    mark(a.downflooding, "deck edge = downflooding", "#ff7f0e");
+  } else {
+    mark(a.deckEdgeImmersion, "deck edge", "#9467bd");
+    mark(a.downflooding, "downflooding", "#ff7f0e");
+  }
   mark(std::optional<double>(a.maxGzAngle), "max GZ", "#555555");
   mark(a.vanishingStability, "vanishing", "#000000");
   mark(a.loll, "loll", "#8c564b");
