@@ -48,5 +48,9 @@ void defineRoll(CommandOptions& opts);
 int runRoll(const po::variables_map& vm);
 void defineSweep(CommandOptions& opts);
 int runSweep(const po::variables_map& vm);
+void defineAssess(CommandOptions& opts);
+int runAssess(const po::variables_map& vm);
+void defineRules(CommandOptions& opts);
+int runRules(const po::variables_map& vm);
 
 }  // namespace bulkshift::cli

@@ -60,6 +60,16 @@ constexpr Command kCommands[] = {
      "Runs the independent roll cases of a grid in parallel, resumable, and plots the response\n"
      "curves and the critical wave amplitude. See docs/roll.md.",
      defineSweep, runSweep},
+    {"assess", "assess a loading condition against the IMSBC, IS Code and Grain Code rules; write the report",
+     "assess [CONDITION.json] [--out DIR] [--format html,json,pdf] [--simulate none|tilt|roll|all]",
+     "Evaluates a loading condition (the shipped default example when none is given) against the\n"
+     "rule catalogue (rules/catalogue) and writes the cargo-shift risk report. Exit 0 when every\n"
+     "check passes, 3 when the assessment finished with a FAIL. See docs/user-guide.md.",
+     defineAssess, runAssess},
+    {"rules", "list the rule catalogue or show one rule",
+     "rules list | rules show ID",
+     "Lists the rules of the catalogue (id, clause, edition, confidence, status) or shows one.",
+     defineRules, runRules},
     {"bench", "the anchor benchmark: particle-steps per second on a settled bed",
      "bench [options]",
      "Builds (or reads) a settled bed of N particles and times gravity tilting at 0.3 deg/s.",
