@@ -273,6 +273,17 @@ RollRequest parseRollCase(const nlohmann::json& doc, const std::string& file, co
   json rest = json::object();
   for (auto it = doc.begin(); it != doc.end(); ++it)
     if (std::find(dem.begin(), dem.end(), it.key()) != dem.end()) rest[it.key()] = it.value();
+  // The hold's bounding box stands in for the container, so that the pour reader checks the
+  // fill height against the hold (the walls themselves are the hold polygon, set in runRoll).
+  if (vesselOk && !q.vessel.holds.empty()) {
+    const Hold& h = q.vessel.holds[q.hold];
+    double x0 = 1e300, x1 = -1e300;
+    for (const auto& p : h.polygon) {
+      x0 = std::min(x0, p.x());
+      x1 = std::max(x1, p.x());
+    }
+    rest["container"] = {{"type", "box"}, {"width_m", x1 - x0}, {"height_m", holdTop(h) - holdBottom(h)}};
+  }
   try {
     const CaseSpec c = parseCase(rest, file, baseDir);
     q.world = c.world;
@@ -284,13 +295,6 @@ RollRequest parseRollCase(const nlohmann::json& doc, const std::string& file, co
   if (!frozenModelGiven) q.frozenModel = q.packing.fillHeight > 0.0 ? FrozenModel::Block : FrozenModel::Packing;
   if (q.frozenModel == FrozenModel::Block && !(q.packing.fillHeight > 0.0) && doc.contains("fill"))
     rep.expected("/fill/height_m", "a fill height (cargo.frozen_model \"block\" needs it)", nullptr);
-  if (vesselOk && !q.vessel.holds.empty() && q.packing.fillHeight > 0.0) {
-    const Hold& h = q.vessel.holds[q.hold];
-    if (q.packing.fillHeight > holdTop(h) - holdBottom(h) + 1e-12)
-      rep.expected("/fill/height_m", "a height within the hold \"" + h.name + "\" (" +
-                                         detail::formatNumber(holdTop(h) - holdBottom(h)) + " m)",
-                   &doc["fill"]["height_m"]);
-  }
   if (diag.hasErrors()) throw core::InputError(std::move(diag));
   return q;
 }

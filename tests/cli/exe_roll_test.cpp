@@ -1,0 +1,200 @@
+// `bulkshift roll` as a subprocess: a frozen run of the shipped paper-barge example, a
+// small granular run, exit codes and exact error lines, SIGINT cancellation.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kExe = BULKSHIFT_EXE;
+const std::string kSource = BULKSHIFT_SOURCE_DIR;
+
+struct Outcome {
+  int code = -1;
+  std::string out, err;
+  std::string firstErr() const { return err.substr(0, err.find('\n')); }
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Sandbox {
+ public:
+  Sandbox() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    m_dir = fs::temp_directory_path() /
+            ("bulkshift_roll_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
+    fs::remove_all(m_dir);
+    fs::create_directories(m_dir);
+  }
+  ~Sandbox() { fs::remove_all(m_dir); }
+  const fs::path& dir() const { return m_dir; }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(m_dir / name) << text; }
+  Outcome run(const std::vector<std::string>& args, double signalAfter = -1.0) const {
+    const fs::path outFile = m_dir / ".stdout", errFile = m_dir / ".stderr";
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      if (::chdir(m_dir.c_str()) != 0) ::_exit(127);
+      const int o = ::open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(o, 1);
+      ::dup2(e, 2);
+      std::vector<char*> argv;
+      argv.push_back(const_cast<char*>(kExe.c_str()));
+      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      ::execv(kExe.c_str(), argv.data());
+      ::_exit(127);
+    }
+    Outcome r;
+    if (pid < 0) return r;
+    int status = 0;
+    const auto start = std::chrono::steady_clock::now();
+    bool signalled = false;
+    for (;;) {
+      if (::waitpid(pid, &status, WNOHANG) == pid) break;
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (signalAfter >= 0.0 && !signalled && t >= signalAfter) {
+        ::kill(pid, SIGINT);
+        signalled = true;
+      }
+      if (t > 300.0) ::kill(pid, SIGKILL);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
+    r.out = slurp(outFile);
+    r.err = slurp(errFile);
+    return r;
+  }
+
+ private:
+  fs::path m_dir;
+};
+
+const std::string kExample = kSource + "/examples/paper-barge/roll.json";
+
+/// The seed's barge with a small hold (0.12 x 0.08 m) for a quick granular run.
+const char* kTinyVessel = R"({
+  "name": "tiny-hold barge",
+  "length_m": 2.0,
+  "water_density_kg_per_m3": 1000.0,
+  "gravity_m_per_s2": 9.81,
+  "hull": {"kind": "box", "beam_m": 0.34, "depth_m": 0.30, "draft_m": 0.11},
+  "hull_mass_kg": 37.4,
+  "hull_kg_m": 0.159,
+  "hull_radius_of_gyration_m": 0.1102,
+  "holds": [{"name": "small", "points_m": [[-0.06, 0.01], [0.06, 0.01], [0.06, 0.09], [-0.06, 0.09]], "length_m": 2.0}],
+  "downflooding_points": [{"name": "deck edge", "point_m": [-0.17, 0.30]}, {"name": "deck edge 2", "point_m": [0.17, 0.30]}],
+  "roll": {"added_inertia_kg_m2": 0.38, "damping_ratio": 0.02, "wave_slope_coefficient": 1.0}
+})";
+const char* kTinyCase = R"({
+  "schema": "bulkshift.roll/1",
+  "vessel": "vessel.json",
+  "cargo": {"mode": "granular"},
+  "material": {"youngs_modulus_pa": 1e6, "restitution": 0.5, "friction": 0.5},
+  "particles": {"size": {"d_min_m": 0.0045, "d_max_m": 0.0055}},
+  "fill": {"height_m": 0.03, "seed": 2},
+  "wave": {"omega_rad_per_s": 4.0, "amplitude_m": 0.01},
+  "roll": {"duration_s": 1.0}
+})";
+
+}  // namespace
+
+TEST(ExeRoll, FrozenPaperBargeWritesTheResult) {
+  Sandbox s;
+  const Outcome r = s.run({"roll", kExample, "--cargo", "frozen", "--omega", "4.4", "--amplitude", "0.01", "--duration",
+                           "50", "--out", "out", "--json", "r.json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"out/result.json", "out/roll.csv", "out/roll_history.svg", "out/energy.svg", "r.json"})
+    EXPECT_TRUE(fs::exists(s.dir() / f)) << f;
+  const auto j = nlohmann::json::parse(slurp(s.dir() / "out/result.json"));
+  for (const char* k : {"max_abs_roll_deg", "mean_roll_amplitude_deg", "roll_bias_deg", "capsized", "capsize_time_s",
+                        "dominant_frequencies_rad_per_s", "cargo_com_shift_m", "energy_residual_fraction"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  // roll.md 7.5: from rest at A = 0.01 m, 4.4 rad/s, the frozen barge exceeds 30 deg within 50 s (34 deg).
+  EXPECT_GT(j["max_abs_roll_deg"].get<double>(), 30.0);
+  EXPECT_LT(j["max_abs_roll_deg"].get<double>(), 40.0);
+  EXPECT_FALSE(j["capsized"].get<bool>());
+  EXPECT_TRUE(j["capsize_time_s"].is_null());
+  EXPECT_LT(j["energy_residual_fraction"].get<double>(), 0.01);
+  EXPECT_NEAR(j["dominant_frequencies_rad_per_s"][0].get<double>(), 4.4, 0.1);
+}
+
+TEST(ExeRoll, CapsizeIsReportedWithItsTime) {
+  Sandbox s;
+  const Outcome r = s.run({"roll", kExample, "--amplitude", "0.08", "--duration", "30", "--out", "out"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(s.dir() / "out/result.json"));
+  EXPECT_TRUE(j["capsized"].get<bool>());
+  EXPECT_GT(j["capsize_time_s"].get<double>(), 0.0);
+  EXPECT_GT(std::abs(j["capsize_angle_deg"].get<double>()), j["limit_angle_deg"].get<double>());
+  EXPECT_NE(r.out.find("CAPSIZED at t ="), std::string::npos);
+}
+
+TEST(ExeRoll, SmallGranularRun) {
+  Sandbox s;
+  s.write("vessel.json", kTinyVessel);
+  s.write("case.json", kTinyCase);
+  const Outcome r = s.run({"roll", "case.json", "--out", "out"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(s.dir() / "out/result.json"));
+  EXPECT_EQ(j["cargo"], "granular");
+  EXPECT_GT(j["cargo_body"]["particles"].get<int>(), 50);
+  EXPECT_NEAR(j["cargo_body"]["mass_kg"].get<double>(), 37.4, 1e-9);
+  EXPECT_LT(j["energy_residual_fraction"].get<double>(), 0.01);
+}
+
+TEST(ExeRoll, UsageAndInputErrors) {
+  Sandbox s;
+  struct Case {
+    std::vector<std::string> args;
+    std::string line;
+  };
+  const std::vector<Case> cases{
+      {{"roll", kExample, "--out", "o", "--cargo", "liquid"}, "bulkshift: error: --cargo: expected one of frozen|granular, got \"liquid\""},
+      {{"roll", kExample, "--out", "o", "--omega", "-1"}, "bulkshift: error: --omega: expected a number > 0, got -1"},
+      {{"roll", kExample, "--out", "o", "--set", "/roll/damping_ratio=2"},
+       "bulkshift: error: " + kExample + ": /roll/damping_ratio: expected a number in [0, 1), got 2"},
+      {{"roll", kExample, "--out", "o", "--set", "/roll/limit=\"sideways\""},
+       "bulkshift: error: " + kExample +
+           ": /roll/limit: expected one of \"smallest\", \"downflooding\", \"deck_edge\", \"vanishing_stability\", \"angle\", \"none\", got \"sideways\""},
+      {{"roll", kExample, "--out", "o", "--set", "/fill/height_m=0.5"},
+       "bulkshift: error: " + kExample + ": /fill/height_m: expected a number <= the container height 0.3, got 0.5"},
+      {{"roll", kExample, "--out", "o", "--set", "/cargo/colour=\"red\""},
+       "bulkshift: error: " + kExample + ": /cargo/colour: unknown key"},
+  };
+  for (const auto& c : cases) {
+    const Outcome r = s.run(c.args);
+    EXPECT_EQ(r.code, 2) << c.line;
+    EXPECT_EQ(r.firstErr().substr(0, c.line.size()), c.line);
+    EXPECT_TRUE(r.out.empty()) << c.line;
+  }
+}
+
+TEST(ExeRoll, SigintCancels) {
+  Sandbox s;
+  s.write("vessel.json", kTinyVessel);
+  s.write("case.json", kTinyCase);
+  const Outcome r = s.run({"roll", "case.json", "--out", "out", "--duration", "100"}, 1.0);
+  EXPECT_EQ(r.code, 130) << r.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "out/result.json"));
+}
