@@ -1,16 +1,124 @@
-// bulkshift sweep: placeholder until its issue's work lands.
+// bulkshift sweep: independent roll cases over omega x amplitude x cargo (assess::runSweep),
+// in parallel and resumable, with a progress line on stderr and Ctrl-C cancellation.
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
 
+#include "bulkshift/assess/roll.hpp"
+#include "cli_util.hpp"
 #include "commands.hpp"
+#include "signals.hpp"
+#include "terminal_progress.hpp"
 
 namespace bulkshift::cli {
 
-void defineSweep(CommandOptions& opts) { (void)opts; }
+void defineSweep(CommandOptions& opts) {
+  opts.visible.add_options()
+      ("out", po::value<std::string>()->value_name("DIR")->required(), "output folder (created if missing; finished cases in it are kept)")
+      ("omega", po::value<std::string>()->value_name("LO:HI:STEP|W,W,...")->required(), "wave frequencies, rad/s")
+      ("amplitude", po::value<std::string>()->value_name("A,A,...")->required(), "wave amplitudes, m")
+      ("cargo", po::value<std::string>()->value_name("frozen,granular")->default_value("frozen,granular"), "cargo models")
+      ("duration", po::value<double>()->value_name("T"), "simulated time per case, s (overrides /roll/duration_s)")
+      ("jobs", po::value<int>()->value_name("N")->default_value(1), "cases run at the same time (one thread each)")
+      ("critical-amplitude", po::bool_switch(), "also find the critical wave amplitude at every frequency (M3)")
+      ("set", po::value<std::vector<std::string>>()->value_name("POINTER=VALUE")->composing(),
+       "edit the case before it is read (repeatable)")
+      ("json", po::value<std::string>()->value_name("FILE"), "also write sweep.json to FILE");
+  opts.hidden.add_options()("case", po::value<std::string>(), "case file");
+  opts.positional.add("case", 1);
+}
+
+namespace {
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::size_t a = 0;
+  for (;;) {
+    const std::size_t b = s.find(sep, a);
+    out.push_back(s.substr(a, b - a));
+    if (b == std::string::npos) return out;
+    a = b + 1;
+  }
+}
+double parseNum(const std::string& opt, const std::string& text) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || !std::isfinite(v))
+    throw UsageError("--" + opt + ": expected a number, got \"" + text + "\"");
+  return v;
+}
+std::vector<double> parseGrid(const std::string& opt, const std::string& text, bool allowZero) {
+  std::vector<double> v;
+  const auto range = split(text, ':');
+  if (range.size() == 3) {
+    const double lo = parseNum(opt, range[0]), hi = parseNum(opt, range[1]), st = parseNum(opt, range[2]);
+    if (!(st > 0) || hi < lo) throw UsageError("--" + opt + ": expected LO:HI:STEP with HI >= LO and STEP > 0, got \"" + text + "\"");
+    const int n = static_cast<int>(std::floor((hi - lo) / st + 1e-9));
+    if (n > 100000) throw UsageError("--" + opt + ": more than 100000 values in \"" + text + "\"");
+    for (int k = 0; k <= n; ++k) v.push_back(lo + k * st);
+  } else if (range.size() == 1) {
+    for (const auto& s : split(text, ',')) v.push_back(parseNum(opt, s));
+  } else {
+    throw UsageError("--" + opt + ": expected LO:HI:STEP or a list V,V,..., got \"" + text + "\"");
+  }
+  for (double x : v)
+    if (!(x > 0 || (allowZero && x == 0)))
+      throw UsageError("--" + opt + ": expected numbers " + (allowZero ? ">= 0" : "> 0") + ", got \"" + text + "\"");
+  return v;
+}
+}  // namespace
 
 int runSweep(const po::variables_map& vm) {
-  (void)vm;
-  std::fprintf(stderr, "bulkshift: 'sweep' is not available yet\n");
-  return 1;
+  const CaseArgs args = caseArgs(vm);
+  assess::SweepRequest req;
+  req.casePath = args.casePath;
+  req.sets = args.sets;
+  req.outDir = args.outDir;
+  req.omegas = parseGrid("omega", vm["omega"].as<std::string>(), false);
+  req.amplitudes = parseGrid("amplitude", vm["amplitude"].as<std::string>(), true);
+  req.cargoes.clear();
+  for (const auto& c : split(vm["cargo"].as<std::string>(), ',')) {
+    if (c == "frozen") req.cargoes.push_back(assess::CargoMode::Frozen);
+    else if (c == "granular") req.cargoes.push_back(assess::CargoMode::Granular);
+    else throw UsageError("--cargo: expected frozen, granular or frozen,granular, got \"" + vm["cargo"].as<std::string>() + "\"");
+  }
+  if (vm.count("duration")) req.duration = checkNumber("duration", vm["duration"].as<double>(), {NumberRule::Kind::Positive});
+  req.jobs = checkInteger("jobs", vm["jobs"].as<int>(), 1);
+  req.criticalAmplitude = vm["critical-amplitude"].as<bool>();
+
+  assess::CancelToken cancel;
+  assess::SweepResult r;
+  {
+    const SignalCancel signals(cancel);
+    TerminalProgress progress;
+    try {
+      r = assess::runSweep(req, progress, cancel);
+    } catch (const assess::Cancelled&) {
+      progress.finish();
+      std::fprintf(stderr, "bulkshift: cancelled; the finished cases are kept in %s/cases (run again to resume)\n",
+                   args.outDir.c_str());
+      return kExitCancelled;
+    }
+  }
+  std::printf("sweep: %zu cases (%d run, %d resumed), %s\n", r.rows.size(), r.ran, r.resumed, args.casePath.c_str());
+  std::printf("%-9s %8s %9s %10s %10s %9s %s\n", "cargo", "w", "A", "peak", "mean amp", "bias", "capsize");
+  for (const auto& row : r.rows) {
+    const auto& j = row.result;
+    auto d = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : std::nan(""); };
+    std::printf("%-9s %8.4g %9.4g %10.2f %10.2f %9.2f %s\n", row.cargo == assess::CargoMode::Granular ? "granular" : "frozen",
+                row.omega, row.amplitude, d("max_abs_roll_deg"), d("mean_roll_amplitude_deg"), d("roll_bias_deg"),
+                j.value("capsized", false) ? ("at " + std::to_string(d("capsize_time_s")) + " s").c_str() : "no");
+  }
+  std::printf("table     %s\n", (std::filesystem::path(args.outDir) / "sweep.csv").string().c_str());
+  std::fflush(stdout);
+  if (!args.jsonPath.empty()) writeJsonFile(args.jsonPath, r.toJson());
+  return kExitOk;
 }
 
 }  // namespace bulkshift::cli

@@ -198,3 +198,31 @@ TEST(ExeRoll, SigintCancels) {
   EXPECT_EQ(r.code, 130) << r.err;
   EXPECT_FALSE(fs::exists(s.dir() / "out/result.json"));
 }
+
+TEST(ExeSweep, ParallelResumableAndIndependentOfJobs) {
+  Sandbox s;
+  const std::vector<std::string> base{"sweep", kExample, "--omega", "4.0:4.4:0.2", "--amplitude", "0.005,0.01",
+                                      "--cargo", "frozen", "--duration", "10"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return s.run(a);
+  };
+  const Outcome one = with({"--jobs", "1", "--out", "one"});
+  ASSERT_EQ(one.code, 0) << one.err;
+  const Outcome two = with({"--jobs", "2", "--out", "two"});
+  ASSERT_EQ(two.code, 0) << two.err;
+  EXPECT_NE(one.out.find("6 cases (6 run, 0 resumed)"), std::string::npos) << one.out;
+  // The same table whatever the number of jobs (each case is independent and deterministic).
+  EXPECT_EQ(slurp(s.dir() / "one/sweep.csv"), slurp(s.dir() / "two/sweep.csv"));
+  for (const char* f : {"one/sweep.json", "one/response_frozen.svg", "one/histories_A0.01.svg"})
+    EXPECT_TRUE(fs::exists(s.dir() / f)) << f;
+  // A finished case is not run again.
+  fs::remove_all(s.dir() / "one/cases/frozen_A0.01_w4.2");
+  const Outcome again = with({"--jobs", "2", "--out", "one"});
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("6 cases (1 run, 5 resumed)"), std::string::npos) << again.out;
+  const Outcome bad = s.run({"sweep", kExample, "--omega", "4:3:0.1", "--amplitude", "0.01", "--out", "x"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.firstErr(), "bulkshift: error: --omega: expected LO:HI:STEP with HI >= LO and STEP > 0, got \"4:3:0.1\"");
+}

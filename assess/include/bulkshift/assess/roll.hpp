@@ -323,3 +323,40 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
 void writeRollOutputs(const RollResult& r, const std::string& dir);
 
 }  // namespace bulkshift::assess
+
+namespace bulkshift::assess {
+
+// ---- sweeps (roll_sweep.cpp) ----------------------------------------------------------------
+/// Independent roll cases over omega x amplitude x cargo, run in parallel (`jobs` at a time,
+/// each case single-threaded, so results do not depend on `jobs`), resumable: a case whose
+/// DIR/cases/<name>/result.json exists is read back, not rerun. Writes DIR/sweep.csv,
+/// DIR/sweep.json, DIR/response_<cargo>.svg (mean amplitude and absolute peak against w per
+/// amplitude), DIR/histories_A<amplitude>.svg (the roll histories) and, with critical
+/// amplitudes, DIR/critical_amplitude.svg.
+struct SweepRequest {
+  std::string casePath;
+  std::vector<std::string> sets;
+  std::vector<double> omegas, amplitudes;  ///< rad/s, m
+  std::vector<CargoMode> cargoes{CargoMode::Frozen, CargoMode::Granular};
+  double duration = 0.0;                   ///< s; 0: the case's
+  int jobs = 1;
+  bool criticalAmplitude = false;          ///< M3 at every omega and cargo (in the rows of the first amplitude)
+  std::string outDir;
+};
+struct SweepRow {
+  CargoMode cargo = CargoMode::Frozen;
+  double omega = 0.0, amplitude = 0.0;
+  std::string name;                         ///< the case's folder under DIR/cases
+  bool resumed = false;                     ///< read back from a finished earlier run
+  nlohmann::json result;                    ///< its result.json
+};
+struct SweepResult {
+  std::vector<SweepRow> rows;
+  int ran = 0, resumed = 0;
+  nlohmann::json toJson() const;
+};
+/// Throws core::InputError (bad case: checked once before any run), Cancelled (finished
+/// cases are kept on disk), core::RunError (a failed case; the others finished are kept).
+SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const CancelToken& cancel);
+
+}  // namespace bulkshift::assess

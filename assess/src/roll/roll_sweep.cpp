@@ -1,0 +1,291 @@
+// Sweeps of independent roll cases: parallel, resumable, with a table and plots (roll.hpp).
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "bulkshift/assess/case_io.hpp"
+#include "bulkshift/assess/roll.hpp"
+#include "bulkshift/core/checkpoint.hpp"
+#include "bulkshift/core/diagnostics.hpp"
+#include "bulkshift/rules/svg_plot.hpp"
+
+namespace bulkshift::assess {
+
+namespace fs = std::filesystem;
+namespace svg = bulkshift::rules::svg;
+
+namespace {
+
+std::string cargoText(CargoMode c) { return c == CargoMode::Granular ? "granular" : "frozen"; }
+
+std::string caseName(CargoMode c, double a, double w) {
+  char b[96];
+  std::snprintf(b, sizeof b, "%s_A%.5g_w%.5g", cargoText(c).c_str(), a, w);
+  return b;
+}
+
+std::string num(double x) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+
+/// One thread-safe view of the caller's sink: overall fraction = finished cases / all.
+class SharedProgress final : public ProgressSink {
+ public:
+  SharedProgress(ProgressSink& out, std::size_t total) : out_(out), total_(total) {}
+  void progress(double, std::string_view) override {}
+  void warning(std::string_view w) override {
+    std::lock_guard<std::mutex> l(m_);
+    out_.warning(w);
+  }
+  void finished(const std::string& name) {
+    std::lock_guard<std::mutex> l(m_);
+    ++done_;
+    out_.progress(static_cast<double>(done_) / static_cast<double>(total_), name);
+  }
+ private:
+  ProgressSink& out_;
+  std::size_t total_, done_ = 0;
+  std::mutex m_;
+};
+
+std::vector<std::pair<double, double>> readHistory(const fs::path& csv) {
+  std::vector<std::pair<double, double>> h;
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    double t = 0, p = 0;
+    if (std::sscanf(line.c_str(), "%lf,%lf", &t, &p) == 2) h.emplace_back(t, p);
+  }
+  return h;
+}
+
+double field(const nlohmann::json& j, const char* k) {
+  return j.contains(k) && j[k].is_number() ? j[k].get<double>() : std::nan("");
+}
+
+const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
+
+}  // namespace
+
+nlohmann::json SweepResult::toJson() const {
+  nlohmann::json j;
+  j["schema"] = "bulkshift.sweep-result/1";
+  j["ran"] = ran;
+  j["resumed"] = resumed;
+  auto& rs = j["cases"] = nlohmann::json::array();
+  for (const auto& r : rows) {
+    nlohmann::json c;
+    c["cargo"] = cargoText(r.cargo);
+    c["omega_rad_per_s"] = r.omega;
+    c["amplitude_m"] = r.amplitude;
+    c["folder"] = "cases/" + r.name;
+    for (const char* k : {"max_abs_roll_deg", "mean_roll_amplitude_deg", "roll_bias_deg", "capsized", "capsize_time_s",
+                          "dominant_frequencies_rad_per_s", "cargo_com_shift_m", "energy_residual_fraction",
+                          "m3_critical_amplitude"})
+      c[k] = r.result.contains(k) ? r.result[k] : nullptr;
+    rs.push_back(c);
+  }
+  return j;
+}
+
+SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const CancelToken& cancel) {
+  if (req.omegas.empty() || req.amplitudes.empty() || req.cargoes.empty()) {
+    core::Diagnostics d;
+    d.error("sweep", "expected at least one frequency, one amplitude and one cargo");
+    throw core::InputError(d);
+  }
+  // The case is read (and every problem reported) once, before any run.
+  std::vector<std::string> sets = req.sets;
+  if (req.duration > 0) sets.push_back("/roll/duration_s=" + num(req.duration));
+  sets.push_back("/solver/threads=1");
+  (void)loadRollCase(req.casePath, sets);
+  const fs::path dir(req.outDir);
+  fs::create_directories(dir / "cases");
+
+  SweepResult out;
+  for (CargoMode c : req.cargoes)
+    for (double a : req.amplitudes)
+      for (double w : req.omegas) {
+        SweepRow r;
+        r.cargo = c;
+        r.amplitude = a;
+        r.omega = w;
+        r.name = caseName(c, a, w);
+        const fs::path done = dir / "cases" / r.name / "result.json";
+        if (fs::exists(done)) {
+          try {
+            std::ifstream in(done);
+            r.result = nlohmann::json::parse(in);
+            r.resumed = true;
+          } catch (const std::exception&) {
+            r.resumed = false;  // a damaged result: run again
+          }
+        }
+        out.rows.push_back(std::move(r));
+      }
+  SharedProgress shared(progress, out.rows.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex errM;
+  std::exception_ptr error;
+  bool cancelled = false;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= out.rows.size()) return;
+      SweepRow& r = out.rows[k];
+      if (r.resumed) {
+        shared.finished(r.name + " (resumed)");
+        continue;
+      }
+      {
+        std::lock_guard<std::mutex> l(errM);
+        if (error || cancelled) return;
+      }
+      try {
+        std::vector<std::string> s = sets;
+        s.push_back("/cargo/mode=\"" + cargoText(r.cargo) + "\"");
+        s.push_back("/wave/omega_rad_per_s=" + num(r.omega));
+        s.push_back("/wave/amplitude_m=" + num(r.amplitude));
+        if (req.criticalAmplitude && r.amplitude == req.amplitudes.front()) s.push_back("/margins/critical_amplitude/enabled=true");
+        RollRequest q = loadRollCase(req.casePath, s);
+        q.outDir = (dir / "cases" / r.name).string();
+        const RollResult res = runRoll(q, shared, cancel);
+        r.result = res.toJson();
+        shared.finished(r.name);
+      } catch (const Cancelled&) {
+        std::lock_guard<std::mutex> l(errM);
+        cancelled = true;
+        return;
+      } catch (...) {
+        std::lock_guard<std::mutex> l(errM);
+        if (!error) error = std::current_exception();
+        return;
+      }
+    }
+  };
+  const int jobs = std::max(1, std::min<int>(req.jobs, static_cast<int>(out.rows.size())));
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (cancelled || cancel.cancelled()) throw Cancelled{};
+  if (error) std::rethrow_exception(error);
+  for (const auto& r : out.rows) (r.resumed ? out.resumed : out.ran) += 1;
+
+  // The table.
+  {
+    std::ostringstream o;
+    o << "cargo,omega_rad_per_s,amplitude_m,max_abs_roll_deg,mean_roll_amplitude_deg,roll_bias_deg,capsized,capsize_time_s,"
+         "dominant_frequency_rad_per_s,cargo_com_shift_x_m,energy_residual_fraction,critical_amplitude_m,resumed\n";
+    for (const auto& r : out.rows) {
+      const auto& j = r.result;
+      const double f = j.contains("dominant_frequencies_rad_per_s") && !j["dominant_frequencies_rad_per_s"].empty()
+                           ? j["dominant_frequencies_rad_per_s"][0].get<double>()
+                           : std::nan("");
+      const double sx = j.contains("cargo_com_shift_m") ? j["cargo_com_shift_m"][0].get<double>() : std::nan("");
+      double ac = std::nan("");
+      if (j.contains("m3_critical_amplitude") && j["m3_critical_amplitude"].is_object() &&
+          j["m3_critical_amplitude"]["critical_amplitude_m"].is_number())
+        ac = j["m3_critical_amplitude"]["critical_amplitude_m"].get<double>();
+      char b[512];
+      std::snprintf(b, sizeof b, "%s,%.6g,%.6g,%.4f,%.4f,%.4f,%d,%.4f,%.4f,%.6g,%.3g,%.6g,%d\n", cargoText(r.cargo).c_str(),
+                    r.omega, r.amplitude, field(j, "max_abs_roll_deg"), field(j, "mean_roll_amplitude_deg"),
+                    field(j, "roll_bias_deg"), j.value("capsized", false) ? 1 : 0, field(j, "capsize_time_s"), f, sx,
+                    field(j, "energy_residual_fraction"), ac, r.resumed ? 1 : 0);
+      o << b;
+    }
+    core::writeFileAtomic((dir / "sweep.csv").string(), o.str());
+    core::writeFileAtomic((dir / "sweep.json").string(), out.toJson().dump(2) + "\n");
+  }
+  // Response against w per cargo (the seed's Fig. 5), one colour per amplitude.
+  for (CargoMode c : req.cargoes) {
+    svg::LinePlot p;
+    p.title = "Roll response, " + cargoText(c) + " cargo (solid: mean amplitude, dashed: absolute peak)";
+    p.xLabel = "wave frequency (rad/s)";
+    p.yLabel = "roll (deg)";
+    int ci = 0;
+    for (double a : req.amplitudes) {
+      svg::Series mean, peak;
+      char lab[64];
+      std::snprintf(lab, sizeof lab, "A = %.4g m", a);
+      mean.label = lab;
+      peak.label = "";
+      mean.color = peak.color = kColours[ci++ % 8];
+      peak.dashed = true;
+      for (const auto& r : out.rows)
+        if (r.cargo == c && r.amplitude == a) {
+          mean.x.push_back(r.omega);
+          peak.x.push_back(r.omega);
+          mean.y.push_back(field(r.result, "mean_roll_amplitude_deg"));
+          peak.y.push_back(field(r.result, "max_abs_roll_deg"));
+        }
+      p.series.push_back(mean);
+      p.series.push_back(peak);
+    }
+    core::writeFileAtomic((dir / ("response_" + cargoText(c) + ".svg")).string(), p.render());
+  }
+  // Histories (the seed's Fig. 4): per amplitude, every cargo and frequency.
+  for (double a : req.amplitudes) {
+    svg::LinePlot p;
+    char t[96];
+    std::snprintf(t, sizeof t, "Roll histories, A = %.4g m", a);
+    p.title = t;
+    p.xLabel = "time (s)";
+    p.yLabel = "roll angle (deg)";
+    int ci = 0;
+    for (const auto& r : out.rows) {
+      if (r.amplitude != a) continue;
+      svg::Series s;
+      char lab[96];
+      std::snprintf(lab, sizeof lab, "%s, w = %.4g", cargoText(r.cargo).c_str(), r.omega);
+      s.label = lab;
+      s.color = kColours[ci++ % 8];
+      s.dashed = r.cargo == CargoMode::Granular;
+      for (const auto& [tt, ph] : readHistory(dir / "cases" / r.name / "roll.csv")) {
+        s.x.push_back(tt);
+        s.y.push_back(ph);
+      }
+      p.series.push_back(s);
+    }
+    std::snprintf(t, sizeof t, "histories_A%.5g.svg", a);
+    core::writeFileAtomic((dir / t).string(), p.render());
+  }
+  if (req.criticalAmplitude) {
+    svg::LinePlot p;
+    p.title = "Critical wave amplitude (M3)";
+    p.xLabel = "wave frequency (rad/s)";
+    p.yLabel = "A_crit (m)";
+    int ci = 0;
+    for (CargoMode c : req.cargoes) {
+      std::map<double, double> best;
+      for (const auto& r : out.rows) {
+        if (r.cargo != c || !r.result.contains("m3_critical_amplitude") || !r.result["m3_critical_amplitude"].is_object())
+          continue;
+        const auto& m = r.result["m3_critical_amplitude"];
+        if (m["critical_amplitude_m"].is_number()) best[r.omega] = m["critical_amplitude_m"].get<double>();
+      }
+      svg::Series s;
+      s.label = cargoText(c);
+      s.color = kColours[ci++ % 8];
+      for (const auto& [w, ac] : best) {
+        s.x.push_back(w);
+        s.y.push_back(ac);
+      }
+      p.series.push_back(s);
+    }
+    core::writeFileAtomic((dir / "critical_amplitude.svg").string(), p.render());
+  }
+  return out;
+}
+
+}  // namespace bulkshift::assess
