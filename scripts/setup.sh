@@ -8,7 +8,7 @@ pkgs=(build-essential cmake ninja-build libeigen3-dev libboost-program-options-d
       libgtest-dev libgmock-dev libbenchmark-dev)
 for a in "$@"; do
   case "$a" in
-    --gui) pkgs+=(qt6-base-dev qt6-svg-dev libgl1-mesa-dev) ;;
+    --gui) pkgs+=(qt6-base-dev qt6-svg-dev libgl1-mesa-dev xvfb xauth fonts-dejavu-core) ;;
     --bench-anchor) pkgs+=(lammps openmpi-bin) ;;
     *) echo "setup.sh: unknown option '$a' (expected --gui or --bench-anchor)" >&2; exit 2 ;;
   esac

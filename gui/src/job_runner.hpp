@@ -1,0 +1,69 @@
+#pragma once
+// Long runs off the GUI thread (style.md section 4): QtConcurrent::run with a QPromise, a
+// QFutureWatcher on the GUI side, and PromiseProgress, the adapter from assess's pure-C++
+// ProgressSink/CancelToken to the promise. Throttling happens here, in the runner.
+#include <QElapsedTimer>
+#include <QFuture>
+#include <QPromise>
+#include <QString>
+
+#include <algorithm>
+#include <optional>
+#include <string_view>
+
+#include "bulkshift/assess/progress.hpp"
+#include "bulkshift/assess/roll.hpp"
+#include "bulkshift/assess/tilt.hpp"
+
+namespace bulkshift::gui {
+
+/// What a job hands back, intermediate or final: a value, or why there is none.
+template <class T>
+struct JobOutcome {
+  T value{};
+  bool hasValue = false;
+  bool cancelled = false;
+  bool final = false;
+  QString error;  ///< the CLI's diagnostic lines ("file: /pointer: message") or the run error
+};
+
+/// Progress in 0..1000 and the stage text, at most every 40 ms (and always the last);
+/// a cancelled future sets the token, so the service stops at its next check.
+template <class T>
+class PromiseProgress final : public assess::ProgressSink {
+ public:
+  PromiseProgress(QPromise<T>& promise, assess::CancelToken token) : m_promise(promise), m_token(std::move(token)) {
+    m_clock.start();
+  }
+  void progress(double fraction, std::string_view stage) override {
+    if (m_promise.isCanceled()) m_token.cancel();
+    if (fraction < 1.0 && m_sent && m_clock.elapsed() < 40) return;
+    m_sent = true;
+    m_clock.restart();
+    const int v = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 1000.0 + 0.5);
+    m_promise.setProgressValueAndText(v, QString::fromUtf8(stage.data(), static_cast<int>(stage.size())));
+  }
+  void warning(std::string_view w) override { m_warnings.push_back(QString::fromUtf8(w.data(), static_cast<int>(w.size()))); }
+  const QStringList& warnings() const { return m_warnings; }
+
+ private:
+  QPromise<T>& m_promise;
+  assess::CancelToken m_token;
+  QElapsedTimer m_clock;
+  bool m_sent = false;
+  QStringList m_warnings;
+};
+
+using TiltOutcome = JobOutcome<assess::TiltResult>;
+using RollOutcome = JobOutcome<assess::RollResult>;
+
+/// runTiltBySeed in the global thread pool: one outcome per finished seed, then the final one
+/// (final = true; cancelled if the token or the future was cancelled).
+QFuture<TiltOutcome> startTilt(assess::TiltRequest req, assess::CancelToken token);
+/// runRoll in the global thread pool: one final outcome.
+QFuture<RollOutcome> startRoll(assess::RollRequest req, assess::CancelToken token);
+
+/// The tilt angle (rad) in a stage label "seed k/n step 12.5 deg" / "... tilt 12.5 deg".
+std::optional<double> stageAngle(const QString& stage);
+
+}  // namespace bulkshift::gui

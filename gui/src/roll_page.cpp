@@ -1,0 +1,238 @@
+#include "roll_page.hpp"
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "bulkshift/assess/case_io.hpp"
+#include "bulkshift/assess/results_report.hpp"
+#include "bulkshift/core/vec.hpp"
+#include "project.hpp"
+#include "views.hpp"
+
+namespace bulkshift::gui {
+
+nlohmann::json rollResultForProject(const assess::RollResult& r, std::size_t maxPoints) {
+  nlohmann::json j = r.toJson();
+  nlohmann::json t = nlohmann::json::array(), phi = nlohmann::json::array();
+  const auto& s = r.series.samples;
+  const std::size_t stride = std::max<std::size_t>(1, (s.size() + maxPoints - 1) / std::max<std::size_t>(1, maxPoints));
+  for (std::size_t k = 0; k < s.size(); k += stride) {
+    t.push_back(s[k].t);
+    phi.push_back(s[k].phi * core::kRadToDeg);
+  }
+  j["history"] = {{"t_s", t}, {"phi_deg", phi}};
+  if (!s.empty()) j["final_state"] = {{"phi_deg", s.back().phi * core::kRadToDeg}, {"cargo_com_m", {s.back().cargoCom.x(), s.back().cargoCom.y()}}};
+  return j;
+}
+
+RollPage::RollPage(Project& project, QWidget* parent) : QWidget(parent), m_project(project) {
+  auto* outer = new QVBoxLayout(this);
+  auto* bar = new QHBoxLayout;
+  m_runFrozen = new QPushButton(tr("Run &frozen"), this);
+  m_runFrozen->setToolTip(tr("Roll with the cargo frozen: a rigid body of the same mass and centre of mass (Ctrl+Shift+F)"));
+  m_runGranular = new QPushButton(tr("Run &granular"), this);
+  m_runGranular->setToolTip(tr("Roll with the granular (DEM) cargo moving in the hold: much slower (Ctrl+Shift+G)"));
+  m_cancel = new QPushButton(tr("Cancel"), this);
+  m_cancel->setEnabled(false);
+  m_cancel->setToolTip(tr("Stop the run (Esc)"));
+  m_progress = new QProgressBar(this);
+  m_progress->setRange(0, 1000);
+  m_stage = new QLabel(this);
+  bar->addWidget(m_runFrozen);
+  bar->addWidget(m_runGranular);
+  bar->addWidget(m_cancel);
+  bar->addWidget(m_progress, 1);
+  bar->addWidget(m_stage);
+  outer->addLayout(bar);
+  m_status = new QLabel(this);
+  m_status->setWordWrap(true);
+  outer->addWidget(m_status);
+  m_capsize = new QLabel(this);
+  m_capsize->setStyleSheet(QStringLiteral("font-weight: bold;"));
+  outer->addWidget(m_capsize);
+  auto* split = new QSplitter(Qt::Vertical, this);
+  split->setObjectName(QStringLiteral("rollSplitter"));
+  auto* top = new QSplitter(Qt::Horizontal, split);
+  m_hull = new HullView(top);
+  m_history = new SvgView(top);
+  m_history->setToolTip(tr("Roll angle against time, frozen and granular cargo overlaid"));
+  top->addWidget(m_hull);
+  top->addWidget(m_history);
+  top->setStretchFactor(1, 2);
+  m_metrics = new QTableWidget(0, 3, split);
+  m_metrics->setHorizontalHeaderLabels({tr("response"), tr("frozen cargo"), tr("granular cargo")});
+  m_metrics->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  m_metrics->verticalHeader()->setVisible(false);
+  m_metrics->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  split->addWidget(top);
+  split->addWidget(m_metrics);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
+  outer->addWidget(split, 1);
+  connect(m_runFrozen, &QPushButton::clicked, this, [this] {
+    QString e;
+    if (!run(assess::CargoMode::Frozen, {}, &e)) setStatus(e, true);
+  });
+  connect(m_runGranular, &QPushButton::clicked, this, [this] {
+    QString e;
+    if (!run(assess::CargoMode::Granular, {}, &e)) setStatus(e, true);
+  });
+  connect(m_cancel, &QPushButton::clicked, this, &RollPage::cancel);
+  connect(&m_watcher, &QFutureWatcher<RollOutcome>::progressValueChanged, m_progress, &QProgressBar::setValue);
+  connect(&m_watcher, &QFutureWatcher<RollOutcome>::progressTextChanged, m_stage, &QLabel::setText);
+  connect(&m_watcher, &QFutureWatcher<RollOutcome>::finished, this, &RollPage::onFinished);
+  connect(&m_project, &Project::documentChanged, this, &RollPage::loadFromProject);
+  connect(&m_project, &Project::resultsChanged, this, &RollPage::showResults);
+  loadFromProject();
+}
+
+RollPage::~RollPage() {
+  m_token.cancel();
+  m_watcher.waitForFinished();
+}
+
+QString RollPage::statusText() const { return m_status->text(); }
+
+void RollPage::setStatus(const QString& text, bool error) {
+  m_status->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
+  m_status->setText(text);
+}
+
+bool RollPage::run(assess::CargoMode mode, const QStringList& edits, QString* error) {
+  if (m_running) return false;
+  if (m_project.kind() != assess::DocumentKind::Roll) {
+    if (error) *error = tr("This project is not a roll case (open one such as examples/paper-barge/roll.json).");
+    return false;
+  }
+  assess::RollRequest req;
+  try {
+    nlohmann::json doc = m_project.document();
+    std::vector<std::string> sets;
+    for (const auto& s : edits) sets.push_back(s.toStdString());
+    const std::string file = m_project.inputFile().toStdString();
+    assess::applySets(doc, sets, file);
+    req = assess::parseRollCase(doc, file, m_project.baseDir().toStdString());
+  } catch (const core::InputError& e) {
+    if (error) *error = QString::fromStdString(e.diagnostics().str());
+    return false;
+  }
+  req.cargo = mode;
+  req.outDir.clear();
+  m_mode = mode;
+  m_token = assess::CancelToken();
+  m_running = true;
+  m_runFrozen->setEnabled(false);
+  m_runGranular->setEnabled(false);
+  m_cancel->setEnabled(true);
+  m_progress->setValue(0);
+  setStatus(mode == assess::CargoMode::Frozen ? tr("Running with the frozen cargo...")
+                                              : tr("Running with the granular cargo (pour, settle, then roll)..."));
+  m_hull->setMessage(QString());
+  emit runningChanged(true);
+  m_watcher.setFuture(startRoll(std::move(req), m_token));
+  return true;
+}
+
+void RollPage::cancel() {
+  if (!m_running) return;
+  m_token.cancel();
+  m_stage->setText(tr("cancelling"));
+}
+
+void RollPage::onFinished() {
+  m_running = false;
+  const bool isRoll = m_project.kind() == assess::DocumentKind::Roll;
+  m_runFrozen->setEnabled(isRoll);
+  m_runGranular->setEnabled(isRoll);
+  m_cancel->setEnabled(false);
+  RollOutcome o;
+  if (m_watcher.future().resultCount() > 0) o = m_watcher.resultAt(m_watcher.future().resultCount() - 1);
+  if (!o.error.isEmpty()) {
+    setStatus(o.error, true);
+  } else if (o.cancelled) {
+    setStatus(tr("Cancelled; nothing kept for this run (the roll service keeps no partial result)."));
+  } else if (o.hasValue) {
+    m_progress->setValue(1000);
+    m_project.setResult(m_mode == assess::CargoMode::Frozen ? "roll_frozen" : "roll_granular", rollResultForProject(o.value));
+    setStatus(tr("Done in %1 s.").arg(o.value.wallSeconds, 0, 'f', 1));
+  }
+  emit runningChanged(false);
+  emit runFinished(o.cancelled, o.error);
+}
+
+void RollPage::loadFromProject() {
+  const bool isRoll = m_project.kind() == assess::DocumentKind::Roll;
+  m_runFrozen->setEnabled(isRoll && !m_running);
+  m_runGranular->setEnabled(isRoll && !m_running);
+  if (!isRoll) {
+    m_hull->setVessel(std::nullopt, 0, 0);
+    m_hull->setMessage(tr("Open a roll case (e.g. examples/paper-barge/roll.json) to run the coupled roll."));
+    setStatus(QString());
+  } else {
+    try {
+      const auto req = assess::parseRollCase(m_project.document(), m_project.inputFile().toStdString(), m_project.baseDir().toStdString());
+      m_hull->setVessel(req.vessel, req.hold, req.packing.fillHeight);
+      m_hull->setHeel(0.0);
+      setStatus(tr("Ready. Live hull and roll views during a run are not available yet (the roll service has no observer "
+                   "hook): the history and the final heel appear when the run ends."));
+    } catch (const core::InputError& e) {
+      m_hull->setVessel(std::nullopt, 0, 0);
+      m_hull->setMessage(tr("The case has errors (see the Condition page)."));
+      setStatus(QString::fromStdString(e.diagnostics().str()), true);
+    }
+  }
+  showResults();
+}
+
+void RollPage::showResults() {
+  const auto& res = m_project.results();
+  const nlohmann::json frozen = res.contains("roll_frozen") ? res["roll_frozen"] : nlohmann::json();
+  const nlohmann::json granular = res.contains("roll_granular") ? res["roll_granular"] : nlohmann::json();
+  const std::string svg = assess::rollHistorySvg(frozen, granular);
+  if (svg.empty()) m_history->setMessage(tr("Run the frozen and granular cargo: both roll histories are overlaid here."));
+  else m_history->setSvg(svg);
+  const std::vector<std::pair<const char*, QString>> rows{
+      {"mean_roll_amplitude_deg", tr("mean roll amplitude (deg)")}, {"max_abs_roll_deg", tr("largest roll (deg)")},
+      {"roll_bias_deg", tr("mean heel (deg)")},                     {"window_peak_deg", tr("peak in the window (deg)")},
+      {"shift_heel_deg", tr("heel left by the shift (deg)")},       {"moving_fraction", tr("cargo fraction moving")},
+      {"limit_angle_deg", tr("limit angle (deg)")},                 {"capsized", tr("capsized")},
+      {"capsize_time_s", tr("capsize time (s)")},                   {"energy_residual_fraction", tr("energy residual (fraction)")}};
+  m_metrics->setRowCount(static_cast<int>(rows.size()));
+  auto cell = [](const nlohmann::json& r, const char* key) {
+    if (!r.is_object() || !r.contains(key)) return QStringLiteral("-");
+    const auto& v = r[key];
+    if (v.is_boolean()) return v.get<bool>() ? tr("YES") : tr("no");
+    if (v.is_number()) return QString::number(v.get<double>(), 'g', 4);
+    return QStringLiteral("-");
+  };
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    m_metrics->setItem(static_cast<int>(k), 0, new QTableWidgetItem(rows[k].second));
+    m_metrics->setItem(static_cast<int>(k), 1, new QTableWidgetItem(cell(frozen, rows[k].first)));
+    m_metrics->setItem(static_cast<int>(k), 2, new QTableWidgetItem(cell(granular, rows[k].first)));
+  }
+  QStringList status;
+  auto cap = [&](const nlohmann::json& r, const QString& name) {
+    if (!r.is_object()) return;
+    status << (r.value("capsized", false) ? tr("%1: CAPSIZED at %2 s").arg(name).arg(r.value("capsize_time_s", 0.0), 0, 'f', 1)
+                                          : tr("%1: no capsize").arg(name));
+  };
+  cap(frozen, tr("frozen cargo"));
+  cap(granular, tr("granular cargo"));
+  m_capsize->setText(status.join(QStringLiteral("   |   ")));
+  m_capsize->setStyleSheet(status.join(QString()).contains(QStringLiteral("CAPSIZED")) ? QStringLiteral("font-weight: bold; color: #b00020;")
+                                                                                         : QStringLiteral("font-weight: bold; color: #207020;"));
+  const nlohmann::json& last = !granular.is_null() ? granular : frozen;
+  if (last.is_object() && last.contains("final_state")) {
+    const auto& fs = last["final_state"];
+    m_hull->setHeel(fs.value("phi_deg", 0.0) * core::kDegToRad,
+                    core::Vec2(fs["cargo_com_m"][0].get<double>(), fs["cargo_com_m"][1].get<double>()));
+  }
+}
+
+}  // namespace bulkshift::gui

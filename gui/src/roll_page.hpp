@@ -1,0 +1,58 @@
+#pragma once
+// The roll page: coupled roll in regular beam seas (assess::runRoll off the GUI thread),
+// frozen and granular cargo, the hull section with its waterline and hold, the roll-angle
+// history of both cargo models overlaid, the response metrics and the capsize status.
+#include <QFutureWatcher>
+#include <QWidget>
+
+#include "bulkshift/assess/roll.hpp"
+#include "job_runner.hpp"
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+
+namespace bulkshift::gui {
+
+class Project;
+class HullView;
+class SvgView;
+
+class RollPage final : public QWidget {
+  Q_OBJECT
+ public:
+  explicit RollPage(Project& project, QWidget* parent = nullptr);
+  ~RollPage() override;
+  bool run(assess::CargoMode mode, const QStringList& edits = {}, QString* error = nullptr);
+  void cancel();
+  bool isRunning() const { return m_running; }
+  QString statusText() const;
+
+ signals:
+  void runningChanged(bool running);
+  void runFinished(bool cancelled, const QString& error);
+
+ private:
+  void onFinished();
+  void loadFromProject();
+  void showResults();
+  void setStatus(const QString& text, bool error = false);
+  Project& m_project;
+  QPushButton *m_runFrozen = nullptr, *m_runGranular = nullptr, *m_cancel = nullptr;
+  QProgressBar* m_progress = nullptr;
+  QLabel *m_stage = nullptr, *m_status = nullptr, *m_capsize = nullptr;
+  HullView* m_hull = nullptr;
+  SvgView* m_history = nullptr;
+  QTableWidget* m_metrics = nullptr;
+  QFutureWatcher<RollOutcome> m_watcher;
+  assess::CancelToken m_token;
+  assess::CargoMode m_mode = assess::CargoMode::Frozen;
+  bool m_running = false;
+};
+
+/// A roll result as the project keeps it: RollResult::toJson plus "history" (t_s, phi_deg,
+/// at most `maxPoints` evenly picked samples).
+nlohmann::json rollResultForProject(const assess::RollResult& r, std::size_t maxPoints = 2000);
+
+}  // namespace bulkshift::gui

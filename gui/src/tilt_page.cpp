@@ -1,0 +1,293 @@
+#include "tilt_page.hpp"
+
+#include <QDir>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+#include "bulkshift/assess/case_io.hpp"
+#include "bulkshift/assess/tilt_session.hpp"
+#include "bulkshift/core/model.hpp"
+#include "bulkshift/core/vec.hpp"
+#include "project.hpp"
+#include "views.hpp"
+
+namespace bulkshift::gui {
+
+namespace {
+QString degText(double rad) { return std::isfinite(rad) ? QString::number(rad * core::kRadToDeg, 'f', 2) : QStringLiteral("-"); }
+QString estimate(const assess::AngleEstimate& e) { return e.found ? degText(e.angle) : QObject::tr("not found"); }
+}  // namespace
+
+TiltPage::TiltPage(Project& project, QWidget* parent) : QWidget(parent), m_project(project) {
+  auto* outer = new QVBoxLayout(this);
+  auto* bar = new QHBoxLayout;
+  m_run = new QPushButton(tr("&Run tilting test"), this);
+  m_run->setToolTip(tr("Run the virtual IMSBC tilting-box test of this case (Ctrl+R); the window stays responsive"));
+  m_cancel = new QPushButton(tr("Cancel"), this);
+  m_cancel->setToolTip(tr("Stop the run (Esc); the seeds that finished are kept"));
+  m_cancel->setEnabled(false);
+  m_seeds = new QSpinBox(this);
+  m_seeds->setRange(0, 1000);
+  m_seeds->setSpecialValueText(tr("from case"));
+  m_seeds->setToolTip(tr("Number of seeds (repeats) for this run; \"from case\" uses /tilt/seeds"));
+  m_sets = new QLineEdit(this);
+  m_sets->setPlaceholderText(tr("extra edits for this run, e.g. /tilt/max_angle_deg=20; /material/friction=0.4"));
+  m_sets->setToolTip(tr("POINTER=VALUE edits applied to a copy of the case for this run only (the CLI's --set), separated by ';'"));
+  bar->addWidget(m_run);
+  bar->addWidget(m_cancel);
+  bar->addWidget(new QLabel(tr("seeds"), this));
+  bar->addWidget(m_seeds);
+  bar->addWidget(m_sets, 1);
+  outer->addLayout(bar);
+  auto* pbar = new QHBoxLayout;
+  m_progress = new QProgressBar(this);
+  m_progress->setRange(0, 1000);
+  m_progress->setValue(0);
+  m_progress->setFormat(QStringLiteral("%p%"));
+  m_stage = new QLabel(this);
+  m_stage->setMinimumWidth(260);
+  pbar->addWidget(m_progress, 1);
+  pbar->addWidget(m_stage);
+  outer->addLayout(pbar);
+  m_status = new QLabel(this);
+  m_status->setWordWrap(true);
+  m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  outer->addWidget(m_status);
+
+  auto* split = new QSplitter(Qt::Vertical, this);
+  split->setObjectName(QStringLiteral("tiltSplitter"));
+  auto* top = new QSplitter(Qt::Horizontal, split);
+  top->setObjectName(QStringLiteral("tiltTopSplitter"));
+  m_particles = new ParticleView(top);
+  m_plot = new SvgView(top);
+  m_plot->setToolTip(tr("Centre-of-mass displacement in the box frame against the tilt angle, per seed (seed paper Fig. 2)"));
+  m_plot->setMessage(tr("The CoM displacement against tilt appears here as seeds finish."));
+  top->addWidget(m_particles);
+  top->addWidget(m_plot);
+  m_table = new QTableWidget(0, 5, split);
+  m_table->setHorizontalHeaderLabels({tr("seed"), tr("particles"), tr("heap formation (deg)"), tr("angle of repose (deg)"),
+                                      tr("surface after failure (deg)")});
+  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  m_table->verticalHeader()->setVisible(false);
+  m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  m_table->setToolTip(tr("The critical angles per seed and their mean with the 95 % interval (Student t)"));
+  split->addWidget(top);
+  split->addWidget(m_table);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 1);
+  outer->addWidget(split, 1);
+
+  connect(m_run, &QPushButton::clicked, this, [this] {
+    QString err;
+    if (!run(extraSets(), &err)) setStatus(err, true);
+  });
+  connect(m_cancel, &QPushButton::clicked, this, &TiltPage::cancel);
+  connect(&m_watcher, &QFutureWatcher<TiltOutcome>::progressValueChanged, m_progress, &QProgressBar::setValue);
+  connect(&m_watcher, &QFutureWatcher<TiltOutcome>::progressTextChanged, this, &TiltPage::onProgressText);
+  connect(&m_watcher, &QFutureWatcher<TiltOutcome>::resultReadyAt, this, &TiltPage::onResult);
+  connect(&m_watcher, &QFutureWatcher<TiltOutcome>::finished, this, &TiltPage::onFinished);
+  connect(&m_project, &Project::documentChanged, this, &TiltPage::loadFromProject);
+  loadFromProject();
+}
+
+TiltPage::~TiltPage() {
+  m_token.cancel();
+  m_watcher.waitForFinished();
+}
+
+QStringList TiltPage::extraSets() const {
+  QStringList out;
+  for (const auto& s : m_sets->text().split(';', Qt::SkipEmptyParts))
+    if (!s.trimmed().isEmpty()) out << s.trimmed();
+  return out;
+}
+void TiltPage::setExtraSets(const QStringList& sets) { m_sets->setText(sets.join(QStringLiteral("; "))); }
+
+bool TiltPage::isRunning() const { return m_running; }
+int TiltPage::progressValue() const { return m_progress->value(); }
+QString TiltPage::stageText() const { return m_stage->text(); }
+QString TiltPage::statusText() const { return m_status->text(); }
+
+void TiltPage::setStatus(const QString& text, bool error) {
+  m_status->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
+  m_status->setText(text);
+}
+
+bool TiltPage::run(const QStringList& edits, QString* error) {
+  if (m_running) return false;
+  if (m_project.kind() != assess::DocumentKind::Tilt) {
+    if (error) *error = tr("This project is not a tilting-box case (open one such as examples/quick-tilt.json).");
+    return false;
+  }
+  assess::TiltRequest req;
+  try {
+    nlohmann::json doc = m_project.document();
+    std::vector<std::string> sets;
+    for (const auto& s : edits) sets.push_back(s.toStdString());
+    if (m_seeds->value() > 0) sets.push_back("/tilt/seeds=" + std::to_string(m_seeds->value()));
+    const std::string file = m_project.inputFile().toStdString();
+    assess::applySets(doc, sets, file);
+    req = assess::parseTiltCase(doc, file, m_project.baseDir().toStdString());
+    const auto model = core::compile(req.base.world);
+    std::vector<std::array<double, 4>> walls;
+    for (const auto& sg : model->segments) walls.push_back({sg.a.x(), sg.a.y(), sg.b.x(), sg.b.y()});
+    m_particles->setWalls(std::move(walls));
+  } catch (const core::InputError& e) {
+    if (error) *error = QString::fromStdString(e.diagnostics().str());
+    return false;
+  }
+  m_motionSpeed = req.criteria.motionSpeed;
+  m_seedCount = req.seeds.size();
+  m_token = assess::CancelToken();
+  m_liveAngle = 0.0;
+  m_particles->setSnapshot(std::nullopt, m_motionSpeed);
+  m_particles->setAngle(0.0);
+  m_particles->setCaption(tr("running: live particle positions are not available yet (the tilt service has no observer "
+                             "hook); the snapshots at the critical angles appear as each seed finishes"));
+  m_progress->setValue(0);
+  m_stage->setText(tr("starting"));
+  setStatus(tr("Running %n seed(s)...", nullptr, static_cast<int>(m_seedCount)));
+  m_running = true;
+  m_run->setEnabled(false);
+  m_cancel->setEnabled(true);
+  emit runningChanged(true);
+  m_watcher.setFuture(startTilt(std::move(req), m_token));
+  return true;
+}
+
+void TiltPage::cancel() {
+  if (!m_running) return;
+  m_token.cancel();  // the service checks the token at every probe (milliseconds of work apart)
+  m_stage->setText(tr("cancelling"));
+}
+
+void TiltPage::onProgressText(const QString& text) {
+  m_stage->setText(text);
+  if (auto a = stageAngle(text)) {
+    m_liveAngle = *a;
+    m_particles->setAngle(*a);
+    if (m_result) showResult(*m_result, true);
+    else m_plot->setSvg(assess::tiltComPlot(assess::TiltResult{}, m_liveAngle).render());
+  }
+}
+
+void TiltPage::onResult(int index) {
+  const TiltOutcome o = m_watcher.resultAt(index);
+  if (!o.hasValue) return;
+  m_result = o.value;
+  showResult(o.value, !o.final);
+}
+
+void TiltPage::onFinished() {
+  m_running = false;
+  m_run->setEnabled(true);
+  m_cancel->setEnabled(false);
+  TiltOutcome last;
+  const auto n = m_watcher.future().resultCount();
+  if (n > 0) last = m_watcher.resultAt(n - 1);
+  if (!last.error.isEmpty()) {
+    setStatus(last.error, true);
+    m_stage->setText(tr("failed"));
+  } else if (last.hasValue) {
+    m_result = last.value;
+    m_liveAngle.reset();
+    showResult(last.value, false);
+    m_project.setResult("tilt", last.value.toJson());
+    const auto done = last.value.seeds.size();
+    setStatus(last.cancelled ? tr("Cancelled: %1 of %2 seed(s) finished and kept.").arg(done).arg(m_seedCount)
+                             : tr("Done: %1 seed(s).").arg(done));
+    m_stage->setText(last.cancelled ? tr("cancelled") : tr("done"));
+    if (!last.cancelled) m_progress->setValue(1000);
+  }
+  emit runningChanged(false);
+  emit runFinished(last.cancelled, last.error);
+}
+
+void TiltPage::showResult(const assess::TiltResult& r, bool live) {
+  m_plot->setSvg(assess::tiltComPlot(r, live ? m_liveAngle : std::nullopt).render());
+  m_table->setRowCount(0);
+  auto addRow = [&](const QStringList& cells) {
+    const int row = m_table->rowCount();
+    m_table->insertRow(row);
+    for (int c = 0; c < cells.size(); ++c) m_table->setItem(row, c, new QTableWidgetItem(cells[c]));
+  };
+  for (const auto& s : r.seeds)
+    addRow({QString::number(s.seed), QString::number(s.particles), estimate(s.angles.heapFormation), estimate(s.angles.repose),
+            estimate(s.angles.surfaceAfterFailure)});
+  auto stat = [](const assess::AngleStats& a) {
+    if (!a.count) return QStringLiteral("-");
+    QString t = degText(a.mean);
+    if (std::isfinite(a.ci95Half)) t += QStringLiteral(" \u00b1 ") + degText(a.ci95Half);
+    return t;
+  };
+  if (!r.seeds.empty()) addRow({tr("mean"), QString(), stat(r.heapFormation), stat(r.repose), stat(r.surfaceAfterFailure)});
+  if (!live || !m_running) {
+    // the latest finished seed's snapshot: bulk sliding if reached, else heap formation
+    for (auto it = r.seeds.rbegin(); it != r.seeds.rend(); ++it) {
+      const auto& snap = it->reposeSnapshot ? it->reposeSnapshot : it->heapSnapshot;
+      if (snap) {
+        m_particles->setSnapshot(*snap, m_motionSpeed);
+        m_particles->setCaption(tr("seed %1, %2").arg(it->seed).arg(it->reposeSnapshot ? tr("bulk sliding") : tr("heap formation")));
+        break;
+      }
+    }
+  }
+}
+
+void TiltPage::loadFromProject() {
+  if (m_running) return;
+  m_result.reset();
+  m_table->setRowCount(0);
+  m_particles->setSnapshot(std::nullopt, m_motionSpeed);
+  m_progress->setValue(0);
+  m_stage->clear();
+  const bool isTilt = m_project.kind() == assess::DocumentKind::Tilt;
+  m_run->setEnabled(isTilt);
+  if (!isTilt) {
+    m_particles->setWalls({});
+    m_particles->setCaption(tr("Open a tilting-box case (e.g. examples/quick-tilt.json) to run the test."));
+    m_plot->setMessage(tr("No tilting-box case in this project."));
+    setStatus(QString());
+    return;
+  }
+  try {
+    const auto req = assess::parseTiltCase(m_project.document(), m_project.inputFile().toStdString(), m_project.baseDir().toStdString());
+    const auto model = core::compile(req.base.world);
+    std::vector<std::array<double, 4>> walls;
+    for (const auto& sg : model->segments) walls.push_back({sg.a.x(), sg.a.y(), sg.b.x(), sg.b.y()});
+    m_particles->setWalls(std::move(walls));
+    m_motionSpeed = req.criteria.motionSpeed;
+    m_particles->setCaption(tr("the empty box: run the test to see the cargo"));
+  } catch (const core::InputError&) {
+    m_particles->setWalls({});
+    m_particles->setCaption(tr("The case has errors (see the Condition page)."));
+  }
+  const auto& res = m_project.results();
+  if (auto it = res.find("tilt"); it != res.end()) {
+    try {
+      m_result = assess::tiltResultFromJson(*it);
+      showResult(*m_result, false);
+      m_particles->setCaption(tr("saved result: particle snapshots are not stored in the project; run again to see them"));
+      setStatus(tr("Result read back from the project: %1 seed(s)%2.")
+                    .arg(m_result->seeds.size())
+                    .arg(m_result->complete ? QString() : tr(", incomplete (cancelled)")));
+    } catch (const core::InputError& e) {
+      setStatus(QString::fromStdString(e.diagnostics().str()), true);
+    }
+  } else {
+    m_plot->setMessage(tr("The CoM displacement against tilt appears here as seeds finish."));
+    setStatus(tr("Ready."));
+  }
+}
+
+}  // namespace bulkshift::gui

@@ -1,0 +1,77 @@
+#pragma once
+// The tilting-box page: run and cancel the virtual IMSBC tilting test (assess::runTiltBySeed
+// off the GUI thread), progress, the particles in the box, the CoM displacement against
+// tilt, the angles per seed and their mean.
+#include <QFutureWatcher>
+#include <QWidget>
+
+#include <optional>
+
+#include "bulkshift/assess/tilt.hpp"
+#include "job_runner.hpp"
+
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+
+namespace bulkshift::gui {
+
+class Project;
+class ParticleView;
+class SvgView;
+
+class TiltPage final : public QWidget {
+  Q_OBJECT
+ public:
+  explicit TiltPage(Project& project, QWidget* parent = nullptr);
+  ~TiltPage() override;
+
+  /// Starts a run of the project's tilt case with `extraSets` ("POINTER=VALUE", the CLI's
+  /// --set, applied to a copy; the project is not edited). False (and `error`) if it cannot start.
+  bool run(const QStringList& edits, QString* error = nullptr);
+  bool run() { return run(extraSets()); }
+  void cancel();
+  bool isRunning() const;
+  QStringList extraSets() const;
+  void setExtraSets(const QStringList& sets);
+
+  int progressValue() const;  ///< 0..1000
+  QString stageText() const;
+  QString statusText() const;
+  /// The result on show (last run, or read back from the project).
+  const std::optional<assess::TiltResult>& result() const { return m_result; }
+  QTableWidget* anglesTable() const { return m_table; }
+
+ signals:
+  void runningChanged(bool running);
+  void runFinished(bool cancelled, const QString& error);
+
+ private:
+  void onProgressText(const QString& text);
+  void onResult(int index);
+  void onFinished();
+  void showResult(const assess::TiltResult& r, bool live);
+  void loadFromProject();
+  void setStatus(const QString& text, bool error = false);
+  Project& m_project;
+  QPushButton *m_run = nullptr, *m_cancel = nullptr;
+  QSpinBox* m_seeds = nullptr;
+  QLineEdit* m_sets = nullptr;
+  QProgressBar* m_progress = nullptr;
+  QLabel *m_stage = nullptr, *m_status = nullptr;
+  ParticleView* m_particles = nullptr;
+  SvgView* m_plot = nullptr;
+  QTableWidget* m_table = nullptr;
+  QFutureWatcher<TiltOutcome> m_watcher;
+  assess::CancelToken m_token;
+  std::optional<assess::TiltResult> m_result;
+  std::optional<double> m_liveAngle;
+  double m_motionSpeed = 0.05;
+  std::size_t m_seedCount = 0;
+  bool m_running = false;
+};
+
+}  // namespace bulkshift::gui

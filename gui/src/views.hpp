@@ -1,0 +1,87 @@
+#pragma once
+// The custom views: the particles in the tilting box (QPainter), a plot or picture drawn
+// from an SVG string (QtSvg, the same SVG the reports carry), and the hull section with
+// its waterline and hold (QPainter).
+#include <QSvgRenderer>
+#include <QWidget>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bulkshift/assess/hull.hpp"
+#include "bulkshift/assess/tilt.hpp"
+
+namespace bulkshift::gui {
+
+/// The tilting box and its particles, coloured by kinetic energy as the seed's Fig. 3 and
+/// the tilt snapshots: red at rest, blue moving (log scale, 0.1 to 10 x the motion
+/// threshold 0.5 motionSpeed^2 m g d_mean).
+class ParticleView final : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ParticleView(QWidget* parent = nullptr);
+  /// Box-frame wall segments (ax, ay, bx, by), pivot at the origin.
+  void setWalls(std::vector<std::array<double, 4>> walls);
+  void setSnapshot(std::optional<assess::TiltSnapshot> snap, double motionSpeed);
+  /// Tilt of the box (rad) when there is no snapshot, or to show the run's current angle.
+  void setAngle(double angle);
+  void setCaption(const QString& caption);
+  QSize sizeHint() const override { return {520, 260}; }
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+
+ private:
+  std::vector<std::array<double, 4>> m_walls;
+  std::optional<assess::TiltSnapshot> m_snap;
+  double m_motionSpeed = 0.05;
+  double m_angle = 0.0;
+  QString m_caption;
+};
+
+/// Draws an SVG document scaled to fit, keeping its aspect ratio; a message when empty.
+class SvgView final : public QWidget {
+  Q_OBJECT
+ public:
+  explicit SvgView(QWidget* parent = nullptr);
+  void setSvg(const std::string& svg);
+  void setMessage(const QString& text);
+  QSize sizeHint() const override { return {560, 340}; }
+  bool isEmpty() const { return !m_renderer.isValid(); }
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+
+ private:
+  QSvgRenderer m_renderer;
+  QString m_message;
+};
+
+/// The hull section heeled by phi about O = (0, draft), the calm waterline, the hold and its
+/// cargo (a level block up to the fill height, or the cargo's centre of mass if given).
+class HullView final : public QWidget {
+  Q_OBJECT
+ public:
+  explicit HullView(QWidget* parent = nullptr);
+  void setVessel(std::optional<assess::Vessel> v, std::size_t hold, double fillHeight);
+  void setHeel(double phi, std::optional<core::Vec2> cargoCom = std::nullopt);
+  void setMessage(const QString& text);
+  QSize sizeHint() const override { return {420, 300}; }
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+
+ private:
+  std::optional<assess::Vessel> m_vessel;
+  std::size_t m_hold = 0;
+  double m_fill = 0.0, m_phi = 0.0;
+  std::optional<core::Vec2> m_com;
+  QString m_message;
+};
+
+/// "#rrggbb" of rules::svg::redToBlue as a QColor.
+QColor keColor(double t);
+
+}  // namespace bulkshift::gui

@@ -1,0 +1,223 @@
+// bulkshift-gui: QTest of the window over the real assess services (QT_QPA_PLATFORM=offscreen):
+// open an example, edit a field and see its validation, a malformed file changes nothing,
+// a short tilt shows progress and a result while the window keeps repainting, cancel stops
+// a run within 1 s, the results persist with the project, the report exports.
+#include <QElapsedTimer>
+#include <QFile>
+#include <QLineEdit>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QtTest>
+
+#include <nlohmann/json.hpp>
+
+#include "condition_page.hpp"
+#include "main_window.hpp"
+#include "project.hpp"
+#include "report_page.hpp"
+#include "tilt_page.hpp"
+
+using namespace bulkshift::gui;
+
+namespace {
+QString example(const char* rel) { return QStringLiteral(BULKSHIFT_SOURCE_DIR "/examples/") + QString::fromLatin1(rel); }
+// One seed, tilted to 12 degrees: the pour and a few steps (a couple of seconds).
+const QStringList kShort{QStringLiteral("/tilt/seeds=1"), QStringLiteral("/tilt/max_angle_deg=12")};
+}  // namespace
+
+class MainWindowTest final : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("bulkshift-test"));
+    QCoreApplication::setApplicationName(QStringLiteral("bulkshift-gui-test"));
+    w = std::make_unique<MainWindow>();
+    w->setUnsavedPrompt([] { return QMessageBox::Discard; });
+    w->setErrorSink([this](const QString& e) { errors << e; });
+    w->show();
+  }
+  void cleanupTestCase() { w.reset(); }
+
+  void opensAnExample() {
+    QString error;
+    QVERIFY2(w->openFile(example("quick-tilt.json"), &error), qPrintable(error));
+    QCOMPARE(w->project().kind(), bulkshift::assess::DocumentKind::Tilt);
+    QVERIFY(!w->project().isDirty());
+    auto* friction = w->conditionPage()->editor("/material/friction");
+    QVERIFY(friction);
+    QCOMPARE(friction->text(), QStringLiteral("0.5"));
+    QVERIFY(!friction->toolTip().isEmpty());
+    QVERIFY(w->conditionPage()->fieldError("/material/friction").isEmpty());
+    QVERIFY(!w->project().diagnostics().hasErrors());
+    QVERIFY(w->recentFiles().contains(QFileInfo(example("quick-tilt.json")).absoluteFilePath()));
+  }
+
+  void editShowsTheCliDiagnosticNextToTheField() {
+    QVERIFY(w->conditionPage()->edit("/material/friction", QStringLiteral("-0.2")));
+    const QString err = w->conditionPage()->fieldError("/material/friction");
+    // the CLI's line: "file: /pointer: expected ..., got -0.2"
+    QVERIFY2(err.contains(QStringLiteral("quick-tilt.json: /material/friction: expected")),
+             qPrintable(err + " | " + w->conditionPage()->diagnosticLines().join(" | ")));
+    QVERIFY2(err.contains(QStringLiteral("-0.2")), qPrintable(err));
+    QVERIFY(w->project().isDirty());
+    QVERIFY(w->isWindowModified());
+    QVERIFY(w->conditionPage()->diagnosticLines().join('\n').contains(QStringLiteral("/material/friction")));
+    // a run refuses the bad case with the same message
+    QString runError;
+    QVERIFY(!w->tiltPage()->run(kShort, &runError));
+    QVERIFY2(runError.contains(QStringLiteral("/material/friction")), qPrintable(runError));
+    QVERIFY(w->conditionPage()->edit("/material/friction", QStringLiteral("0.5")));
+    QVERIFY(w->conditionPage()->fieldError("/material/friction").isEmpty());
+  }
+
+  void malformedFileShowsAnErrorAndChangesNothing() {
+    QTemporaryDir dir;
+    const QString bad = dir.filePath(QStringLiteral("bad.json"));
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("{\"schema\": \"bulkshift.case/1\", \"material\": ");
+    f.close();
+    const nlohmann::json before = w->project().document();
+    const QString inputBefore = w->project().inputFile();
+    const bool dirtyBefore = w->project().isDirty();
+    QString error;
+    QVERIFY(!w->openFile(bad, &error));
+    QVERIFY2(error.contains(QStringLiteral("bad.json: invalid JSON at line 1")), qPrintable(error));
+    QCOMPARE(w->project().document(), before);
+    QCOMPARE(w->project().inputFile(), inputBefore);
+    QCOMPARE(w->project().isDirty(), dirtyBefore);
+    // valid JSON that is no bulkshift input: refused the same way
+    const QString other = dir.filePath(QStringLiteral("other.json"));
+    QFile g(other);
+    QVERIFY(g.open(QIODevice::WriteOnly));
+    g.write("{\"hello\": 1}");
+    g.close();
+    QVERIFY(!w->openFile(other, &error));
+    QVERIFY2(error.contains(QStringLiteral("other.json: not a bulkshift")), qPrintable(error));
+    QCOMPARE(w->project().document(), before);
+    // a missing file
+    QVERIFY(!w->openFile(dir.filePath(QStringLiteral("missing.json")), &error));
+    QVERIFY2(error.contains(QStringLiteral("cannot open")), qPrintable(error));
+    QCOMPARE(w->project().document(), before);
+  }
+
+  void shortTiltShowsProgressAndAResult() {
+    QString error;
+    QVERIFY2(w->openFile(example("quick-tilt.json"), &error), qPrintable(error));
+    w->showPage(MainWindow::Tilt);
+    TiltPage* page = w->tiltPage();
+    QSignalSpy finished(page, &TiltPage::runFinished);
+    // the GUI thread keeps running (and repainting) during the run
+    int ticks = 0;
+    QTimer timer;
+    connect(&timer, &QTimer::timeout, this, [&] {
+      ++ticks;
+      page->repaint();
+    });
+    timer.start(20);
+    int maxProgress = 0;
+    QStringList stages;
+    connect(page, &TiltPage::runningChanged, this, [](bool) {});
+    QTimer probe;
+    connect(&probe, &QTimer::timeout, this, [&] {
+      maxProgress = std::max(maxProgress, page->progressValue());
+      if (!stages.contains(page->stageText())) stages << page->stageText();
+    });
+    probe.start(10);
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY2(page->run(kShort, &error), qPrintable(error));
+    QVERIFY(page->isRunning());
+    QVERIFY(finished.wait(240000));
+    const auto elapsed = clock.elapsed();
+    timer.stop();
+    probe.stop();
+    QCOMPARE(finished.at(0).at(0).toBool(), false);                   // not cancelled
+    QVERIFY2(finished.at(0).at(1).toString().isEmpty(), qPrintable(finished.at(0).at(1).toString()));
+    QCOMPARE(page->progressValue(), 1000);
+    QVERIFY2(maxProgress > 0, "progress was reported");
+    QVERIFY2(stages.join('|').contains(QStringLiteral("seed 1/1")), qPrintable(stages.join('|')));
+    QVERIFY2(ticks > elapsed / 20 / 4, qPrintable(QStringLiteral("%1 ticks in %2 ms").arg(ticks).arg(elapsed)));
+    QVERIFY(page->result().has_value());
+    QCOMPARE(page->result()->seeds.size(), std::size_t{1});
+    QVERIFY(!page->result()->seeds[0].curve.empty());
+    QCOMPARE(page->anglesTable()->rowCount(), 2);  // the seed and the mean
+    QCOMPARE(page->anglesTable()->item(0, 0)->text(), QStringLiteral("1"));
+    QVERIFY(w->project().results().contains("tilt"));
+    QVERIFY(w->project().isDirty());
+  }
+
+  void resultsPersistWithTheProject() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("quick.bsproj.json"));
+    QString error;
+    QVERIFY2(w->saveTo(path, &error), qPrintable(error));
+    QVERIFY(!w->project().isDirty());
+    const auto curve = w->tiltPage()->result()->seeds.at(0).curve;
+    QVERIFY2(w->openFile(example("quick-tilt.json"), &error), qPrintable(error));
+    QVERIFY(!w->tiltPage()->result().has_value());
+    QVERIFY2(w->openFile(path, &error), qPrintable(error));
+    QCOMPARE(w->project().kind(), bulkshift::assess::DocumentKind::Tilt);
+    QVERIFY(w->tiltPage()->result().has_value());
+    QCOMPARE(w->tiltPage()->result()->seeds.size(), std::size_t{1});
+    QCOMPARE(w->tiltPage()->result()->seeds[0].curve.size(), curve.size());
+    QCOMPARE(w->tiltPage()->anglesTable()->rowCount(), 2);
+    // relative material references still resolve after the move into the project
+    QVERIFY(!w->project().diagnostics().hasErrors());
+  }
+
+  void exportsTheReport() {
+    QTemporaryDir dir;
+    ReportPage* rep = w->reportPage();
+    rep->refresh();
+    QVERIFY(rep->previewText().contains(QStringLiteral("tilting-box test")));
+    QString error;
+    const QString html = dir.filePath(QStringLiteral("r.html")), pdf = dir.filePath(QStringLiteral("r.pdf")),
+                  json = dir.filePath(QStringLiteral("r.json"));
+    QVERIFY2(rep->exportHtml(html, &error), qPrintable(error));
+    QVERIFY2(rep->exportJson(json, &error), qPrintable(error));
+    QVERIFY2(rep->exportPdf(pdf, &error), qPrintable(error));
+    QFile h(html);
+    QVERIFY(h.open(QIODevice::ReadOnly));
+    const QByteArray ht = h.readAll();
+    QVERIFY(ht.contains("<svg"));
+    QVERIFY(ht.contains("Critical angles"));
+    QFile j(json);
+    QVERIFY(j.open(QIODevice::ReadOnly));
+    const auto doc = nlohmann::json::parse(j.readAll().toStdString());
+    QCOMPARE(doc.value("schema_version", 0), 1);
+    QFile p(pdf);
+    QVERIFY(p.open(QIODevice::ReadOnly));
+    QVERIFY(p.read(5) == "%PDF-");
+    QVERIFY(p.size() > 10000);
+  }
+
+  void cancelStopsARunWithinOneSecond() {
+    QString error;
+    QVERIFY2(w->openFile(example("quick-tilt.json"), &error), qPrintable(error));
+    TiltPage* page = w->tiltPage();
+    QSignalSpy finished(page, &TiltPage::runFinished);
+    QVERIFY2(page->run({}, &error), qPrintable(error));  // three full seeds: far longer than the test
+    QTRY_VERIFY_WITH_TIMEOUT(page->progressValue() > 0, 60000);
+    QElapsedTimer clock;
+    clock.start();
+    page->cancel();
+    QVERIFY(finished.wait(5000));
+    const auto ms = clock.elapsed();
+    QVERIFY2(ms < 1000, qPrintable(QStringLiteral("cancel took %1 ms").arg(ms)));
+    QCOMPARE(finished.at(0).at(0).toBool(), true);
+    QVERIFY(!page->isRunning());
+    QVERIFY(page->statusText().contains(QStringLiteral("Cancelled")));
+  }
+
+ private:
+  std::unique_ptr<MainWindow> w;
+  QStringList errors;
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"
