@@ -1,0 +1,190 @@
+// `bulkshift assess` run as a subprocess: exit codes 0 / 3 / 2, the JSON findings (rule_id,
+// clause, verdict, required, attained), a malformed condition's file and pointer, PDF refused
+// with its reason, the HTML without any external resource, the default condition.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kExe = BULKSHIFT_EXE;
+const std::string kSource = BULKSHIFT_SOURCE_DIR;
+
+struct Outcome {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Sandbox {
+ public:
+  Sandbox() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    m_dir = fs::temp_directory_path() /
+            ("bulkshift_assess_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
+    fs::remove_all(m_dir);
+    fs::create_directories(m_dir);
+  }
+  ~Sandbox() { fs::remove_all(m_dir); }
+  const fs::path& dir() const { return m_dir; }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(m_dir / name) << text;
+    return name;
+  }
+  Outcome run(const std::vector<std::string>& args) const {
+    const fs::path outFile = m_dir / ".stdout", errFile = m_dir / ".stderr";
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      if (::chdir(m_dir.c_str()) != 0) ::_exit(127);
+      const int o = ::open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(o, 1);
+      ::dup2(e, 2);
+      std::vector<char*> argv;
+      argv.push_back(const_cast<char*>(kExe.c_str()));
+      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      ::execv(kExe.c_str(), argv.data());
+      ::_exit(127);
+    }
+    Outcome r;
+    if (pid < 0) return r;
+    int status = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (;;) {
+      if (::waitpid(pid, &status, WNOHANG) == pid) break;
+      if (std::chrono::steady_clock::now() - start > std::chrono::seconds(120)) ::kill(pid, SIGKILL);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(outFile);
+    r.err = slurp(errFile);
+    return r;
+  }
+
+ private:
+  fs::path m_dir;
+};
+
+}  // namespace
+
+namespace {
+const std::string kDefault = kSource + "/examples/conditions/default.json";
+}
+
+TEST(ExeAssess, DefaultConditionPassesOrIsIncompleteExitZero) {
+  Sandbox s;
+  // No condition: the shipped default (found next to the compiled-in catalogue).
+  const Outcome r = s.run({"assess", "--out", "o"});
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("overall: INCOMPLETE"), std::string::npos) << r.out;  // M1-M3 not simulated
+  EXPECT_NE(r.out.find("is2008.a2.2.1.area_0_30"), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(slurp(s.dir() / "o" / "report.json"));
+  ASSERT_TRUE(j.contains("findings"));
+  ASSERT_TRUE(j["findings"].is_array());
+  ASSERT_GT(j["findings"].size(), 20u);
+  bool sawArea = false, sawManual = false;
+  for (const auto& f : j["findings"]) {
+    for (const char* k : {"rule_id", "clause", "verdict", "required", "attained"}) EXPECT_TRUE(f.contains(k)) << k;
+    if (f["rule_id"] == "is2008.a2.2.1.area_0_30") {
+      sawArea = true;
+      EXPECT_EQ(f["verdict"], "PASS");
+      EXPECT_EQ(f["required"]["value"].get<double>(), 0.055);
+      EXPECT_GT(f["attained"]["value"].get<double>(), 0.055);
+    }
+    if (f["rule_id"] == "bulkshift.m1_residual") sawManual = f["verdict"] == "MANUAL";
+  }
+  EXPECT_TRUE(sawArea);
+  EXPECT_TRUE(sawManual);  // not simulated: MANUAL, not silently N/A
+  const std::string html = slurp(s.dir() / "o" / "report.html");
+  ASSERT_FALSE(html.empty());
+  for (const char* bad : {"http:", "https:", "src=", "url(", "@import", "<script", "href", "<link"})
+    EXPECT_EQ(html.find(bad), std::string::npos) << bad;
+  EXPECT_NE(html.find("<svg"), std::string::npos);  // the GZ plot is inline
+  EXPECT_TRUE(fs::exists(s.dir() / "o" / "gz.svg"));
+}
+
+TEST(ExeAssess, FailExitsThree) {
+  Sandbox s;
+  // The other holds' cargo raised to KG 16.5 m: GM0 goes negative, IS Code 2.2.4 fails.
+  const Outcome r = s.run({"assess", kDefault, "--out", "o", "--set", "/loading/masses/0/kg_m=16.5"});
+  EXPECT_EQ(r.code, 3) << r.err << r.out;
+  EXPECT_NE(r.out.find("overall: FAIL"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(s.dir() / "o" / "report.json"));
+  bool gmFails = false;
+  for (const auto& f : j["findings"])
+    if (f["rule_id"] == "is2008.a2.2.4.gm0") gmFails = f["verdict"] == "FAIL";
+  EXPECT_TRUE(gmFails);
+}
+
+TEST(ExeAssess, MalformedConditionNamesFileAndPointer) {
+  Sandbox s;
+  nlohmann::json j = nlohmann::json::parse(slurp(kDefault));
+  j["ship"]["vessel"] = kSource + "/examples/vessels/handysize-bulk-carrier.json";
+  j["holds"][0]["fill"] = {{"mass_t", -5}};
+  j["holds"][0]["cargo"]["aor_method"] = "eyeball";
+  s.write("bad.json", j.dump());
+  const Outcome r = s.run({"assess", "bad.json", "--out", "o"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("bad.json: /holds/0/fill/mass_t: expected a number > 0, got -5"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.json: /holds/0/cargo/aor_method: expected \"tilting_box\", \"shipboard\" or \"simulated\", got \"eyeball\""),
+            std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "o" / "report.json"));
+  // Overfilled: the fill's own pointer and the hold's capacity.
+  j["holds"][0]["fill"] = {{"mass_t", 50000}};
+  j["holds"][0]["cargo"]["aor_method"] = "tilting_box";
+  s.write("full.json", j.dump());
+  const Outcome f = s.run({"assess", "full.json", "--out", "o"});
+  EXPECT_EQ(f.code, 2) << f.err;
+  EXPECT_NE(f.err.find("full.json: /holds/0/fill/mass_t: expected at most the hold's volume"), std::string::npos) << f.err;
+}
+
+TEST(ExeAssess, UsageErrorsExitTwo) {
+  Sandbox s;
+  Outcome r = s.run({"assess", kDefault, "--format", "pdf", "--out", "o"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("PDF is not available in this build"), std::string::npos) << r.err;
+  r = s.run({"assess", kDefault, "--format", "docx"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--format: expected a comma-separated list of html, json, pdf, got \"docx\""), std::string::npos) << r.err;
+  r = s.run({"assess", kDefault, "--simulate", "everything"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--simulate: expected none, tilt, roll or all"), std::string::npos) << r.err;
+  r = s.run({"assess", "missing.json"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
+}
+
+TEST(ExeAssess, JsonOnlyWritesNoHtml) {
+  Sandbox s;
+  const Outcome r = s.run({"assess", kSource + "/examples/conditions/paper-barge.json", "--out", "o", "--format", "json"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(s.dir() / "o" / "report.json"));
+  EXPECT_FALSE(fs::exists(s.dir() / "o" / "report.html"));
+  // Model scale: the IS Code does not apply (L = 2 m < 24 m).
+  const nlohmann::json j = nlohmann::json::parse(slurp(s.dir() / "o" / "report.json"));
+  for (const auto& f : j["findings"])
+    if (f["rule_id"].get<std::string>().rfind("is2008.", 0) == 0) {
+      EXPECT_EQ(f["verdict"], "N/A") << f["rule_id"];
+    }
+}

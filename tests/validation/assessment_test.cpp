@@ -1,0 +1,259 @@
+// The assessment's facts against hand calculations (docs/loading-condition.md, "Validation"):
+// a box-shaped ship with an analytic GZ (wall-sided formula to deck-edge immersion / bilge
+// emergence, the exact box formula beyond), the weather-criterion pieces, the Grain Code VHM of
+// a rectangular hold against the closed form of a 15/25 deg surface shift, and every shipped
+// example condition.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include "bulkshift/assess/assessment.hpp"
+#include "bulkshift/assess/condition.hpp"
+#include "bulkshift/core/diagnostics.hpp"
+#include "bulkshift/core/vec.hpp"
+
+namespace bulkshift::assess {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = core::kDegToRad;
+
+// ---- the box ship: B 20 m, D 12 m, T 6 m, L 100 m, sea water, KG 7 m ---------------------
+// KB = T/2 = 3, BM = B^2/(12 T) = 5.5556, GM = 1.5556 m. With T = D/2 the deck edge immerses
+// and the bilge emerges at the same heel, atan(2 (D - T)/B) = atan(0.6) = 30.964 deg; beyond,
+// the waterline passes through the box centre (0, 6) (symmetry keeps half the area under
+// water) and the immersed section is the trapezoid (-10, 0), (6/tan, 0), (-6/tan, 12), (-10, 12).
+constexpr double B = 20.0, D = 12.0, T = 6.0, L = 100.0, KG = 7.0, RHO = 1025.0;
+constexpr double KB = T / 2, BM = B * B / (12 * T), GM = KB + BM - KG;
+
+double handGz(double phi) {
+  if (phi < 0.0) return -handGz(-phi);
+  const double edge = std::atan(2 * (D - T) / B);
+  if (phi <= edge) return std::sin(phi) * (GM + 0.5 * BM * std::tan(phi) * std::tan(phi));
+  const double t = std::tan(phi);
+  const double p[4][2] = {{-B / 2, 0}, {6.0 / t, 0}, {-6.0 / t, D}, {-B / 2, D}};
+  double a2 = 0, cx = 0, cy = 0;
+  for (int i = 0; i < 4; ++i) {
+    const auto& u = p[i];
+    const auto& v = p[(i + 1) % 4];
+    const double w = u[0] * v[1] - v[0] * u[1];
+    a2 += w;
+    cx += (u[0] + v[0]) * w;
+    cy += (u[1] + v[1]) * w;
+  }
+  const double xb = cx / (3 * a2), yb = cy / (3 * a2);
+  // GZ = (G - B) . e, e = the earth x axis in hull axes = (cos, -sin).
+  return -KG * std::sin(phi) - xb * std::cos(phi) + yb * std::sin(phi);
+}
+
+/// Composite Simpson with 20000 intervals: exact to ~1e-12 on this smooth, piecewise curve.
+double simpson(const std::function<double(double)>& f, double a, double b, int n = 20000) {
+  const double h = (b - a) / n;
+  double s = f(a) + f(b);
+  for (int i = 1; i < n; ++i) s += f(a + i * h) * (i % 2 ? 4.0 : 2.0);
+  return s * h / 3.0;
+}
+
+nlohmann::json boxCondition() {
+  return nlohmann::json::parse(R"({
+    "schema": "bulkshift.condition/1", "name": "box",
+    "ship": {
+      "vessel": {"name": "box", "length_m": 100, "water_density_kg_per_m3": 1025,
+                 "hull": {"kind": "box", "beam_m": 20, "depth_m": 12, "draft_m": 6},
+                 "hull_mass_kg": 12300000, "hull_kg_m": 7, "hull_radius_of_gyration_m": 6},
+      "block_coefficient": 1.0, "bilge_keel_area_m2": 0, "sharp_bilge": true,
+      "windage_area_m2": 1500, "windage_lever_m": 10
+    },
+    "holds": []
+  })");
+}
+
+TEST(AssessmentBox, IsCodeAreasAndGzAgainstTheHandCalculation) {
+  const LoadingCondition c = parseCondition(boxCondition(), "box.json", "");
+  const AssessmentResult r = computeFacts(c);
+  const auto& d = r.details;
+  EXPECT_NEAR(d.displacement, RHO * L * B * T, 1e-6);
+  EXPECT_NEAR(d.draft, T, 1e-9);
+  EXPECT_NEAR(d.gmFluid, GM, 1e-9);
+  // Hand values (the closed forms above, integrated by Simpson): 0-30 also in closed form,
+  // GM (1 - cos) + BM/2 (1/cos + cos - 2).
+  const double c30 = std::cos(30 * kDeg);
+  const double a30 = GM * (1 - c30) + 0.5 * BM * (1 / c30 + c30 - 2);
+  EXPECT_NEAR(simpson(handGz, 0, 30 * kDeg), a30, 1e-10);
+  const double a40 = simpson(handGz, 0, 40 * kDeg);
+  const double a3040 = simpson(handGz, 30 * kDeg, 40 * kDeg);
+  // Tolerance 0.5 % is the issue's; the computation (exact polygon clip, Gauss-Legendre on
+  // 0.5-deg panels) agrees far better, so the test uses 1e-4 relative: a kink-sized error
+  // in the panel that holds the deck-edge angle is ~1e-7 of the area.
+  auto rel = [](double a, double b) { return std::fabs(a - b) / std::fabs(b); };
+  EXPECT_LT(rel(d.isCode.area0to30, a30), 1e-4) << d.isCode.area0to30 << " vs " << a30;
+  EXPECT_LT(rel(d.isCode.area0to40, a40), 1e-4) << d.isCode.area0to40 << " vs " << a40;
+  EXPECT_LT(rel(d.isCode.area30to40, a3040), 1e-4) << d.isCode.area30to40 << " vs " << a3040;
+  // Literal hand values (python/closed form, 6 digits) so a change of the formula shows here too.
+  EXPECT_NEAR(a30, 0.265977, 1e-6);
+  // GZ values at 10, 20, 30 (wall-sided), 40, 50 deg (trapezoid).
+  for (double h : {10.0, 20.0, 30.0, 40.0, 50.0}) {
+    double gz = 0;
+    for (const auto& p : d.curve)
+      if (std::fabs(p.first - h * kDeg) < 1e-9) gz = p.second;
+    EXPECT_LT(rel(gz, handGz(h * kDeg)), 1e-6) << h;
+  }
+  // Largest GZ at 30 deg or more and the angle of the maximum: a scan of the hand curve.
+  double best = -1, bestAt = 0;
+  for (int i = 0; i <= 900000; ++i) {
+    const double p = 90.0 * kDeg * i / 900000;
+    if (handGz(p) > best) {
+      best = handGz(p);
+      bestAt = p;
+    }
+  }
+  EXPECT_LT(rel(d.isCode.maxGz, best), 1e-6);
+  EXPECT_NEAR(d.isCode.maxGzAngle, bestAt, 2e-4);  // the scan's step is 1e-4 deg; the maximum is flat
+  EXPECT_LT(rel(d.isCode.maxGzFrom30, best), 1e-6);  // the maximum lies beyond 30 deg
+  EXPECT_NEAR(d.deckEdgeImmersion, std::atan(0.6), 1e-8);
+  EXPECT_FALSE(d.floodingAngle.has_value());
+}
+
+TEST(AssessmentBox, WeatherCriterionPiecesAgainstHandValues) {
+  const LoadingCondition c = parseCondition(boxCondition(), "box.json", "");
+  const AssessmentResult r = computeFacts(c);
+  const auto& w = r.details.weather;
+  ASSERT_TRUE(w.found);
+  // lw1 = P A Z / (1000 g Delta_t) = 504 x 1500 x 10 / (1000 x 9.81 x 12300) = 0.0626538 m.
+  const double lw1 = 504.0 * 1500.0 * 10.0 / (1000.0 * 9.81 * 12300.0);
+  EXPECT_NEAR(lw1, 0.0626538, 1e-7);
+  EXPECT_NEAR(w.lw1, lw1, 1e-12);
+  EXPECT_NEAR(w.lw2, 1.5 * lw1, 1e-12);
+  // phi0: Newton on the wall-sided formula (the intercept is at about 2.3 deg).
+  auto newton = [](double arm) {
+    double p = arm / GM;
+    for (int i = 0; i < 50; ++i) {
+      const double f = handGz(p) - arm, h = 1e-7;
+      p -= f / ((handGz(p + h) - handGz(p - h)) / (2 * h));
+    }
+    return p;
+  };
+  const double phi0 = newton(lw1), phiLw2 = newton(1.5 * lw1);
+  EXPECT_NEAR(w.phi0, phi0, 1e-9);
+  EXPECT_NEAR(w.firstIntercept, phiLw2, 1e-9);
+  EXPECT_NEAR(w.rollBack, phi0 - w.phi1, 1e-12);
+  EXPECT_NEAR(w.phi2, 50 * kDeg, 1e-12);  // no flooding angle; lw2 meets GZ again beyond 50 deg
+  ASSERT_TRUE(w.secondIntercept.has_value());
+  EXPECT_GT(*w.secondIntercept, 50 * kDeg);
+  const double a = simpson([&](double p) { return 1.5 * lw1 - handGz(p); }, phi0 - w.phi1, phiLw2);
+  const double b = simpson([&](double p) { return handGz(p) - 1.5 * lw1; }, phiLw2, 50 * kDeg);
+  // 1e-4 relative as above (a runs over negative heels: GZ(-phi) = -GZ(phi) for the box).
+  EXPECT_LT(std::fabs(w.areaA - a) / a, 1e-4) << w.areaA << " vs " << a;
+  EXPECT_LT(std::fabs(w.areaB - b) / b, 1e-4) << w.areaB << " vs " << b;
+  // phi1 comes from rules::rollAngle() (its hand check is in tests/rules/formulas_test.cpp);
+  // here B/d = 3.33, C_B = 1, k = 0.7 (sharp bilges): a sane value.
+  EXPECT_GT(w.phi1, 5 * kDeg);
+  EXPECT_LT(w.phi1, 30 * kDeg);
+}
+
+TEST(AssessmentGrain, RectangularHoldVhmAgainstTheClosedForm) {
+  // Hold 10 m wide, 8 m high, 20 m long, filled 4 m: turning the level surface by theta about
+  // its midpoint moves a wedge of (1/2)(b/2)(b/2 tan) from one side to the other, its centroid
+  // 2/3 b apart: VHM = l b^3 tan(theta) / 12 (valid while (b/2) tan(theta) <= fill and room
+  // above: 5 tan 25 = 2.33 m < 4 m).
+  const std::vector<core::Vec2> hold{{-5, 1}, {5, 1}, {5, 9}, {-5, 9}};
+  for (double deg : {15.0, 25.0}) {
+    const auto v = surfaceShiftVhm(hold, 20.0, 5.0, deg * kDeg);
+    const double closed = 20.0 * 1000.0 * std::tan(deg * kDeg) / 12.0;
+    // Bisection to 1e-13 of the section's extent: 1e-9 relative is generous.
+    EXPECT_NEAR(v.vhm, closed, 1e-9 * closed) << deg;
+    EXPECT_GT(v.shiftX, 0.0);  // the cargo goes to -x, the side a positive heel immerses
+  }
+  EXPECT_NEAR(surfaceShiftVhm(hold, 20.0, 5.0, 25 * kDeg).vhm, 777.18, 0.01);
+  // Level fill height for an area, and the fill resolution by mass.
+  EXPECT_NEAR(fillHeightForArea(hold, 40.0), 5.0, 1e-10);
+  HoldLoading h;
+  h.section = hold;
+  h.length = 20.0;
+  h.fillKind = FillKind::Mass;
+  h.fillValue = 800.0 * 1000.0;  // 800 t at 1 t/m3 = 800 m3 = 40 m2 x 20 m
+  h.cargo.bulkDensity = 1000.0;
+  const HoldFill f = resolveFill(h, "x.json", "/holds/0/fill");
+  EXPECT_NEAR(f.height, 5.0, 1e-10);
+  EXPECT_NEAR(f.centroid.y(), 3.0, 1e-10);
+  EXPECT_NEAR(f.surfaceBreadth, 10.0, 1e-10);
+  h.fillValue = 2000.0 * 1000.0;  // more than the 1600 m3 the hold takes
+  try {
+    (void)resolveFill(h, "x.json", "/holds/0/fill");
+    FAIL() << "overfull hold accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.json: /holds/0/fill/mass_t: expected at most the hold's volume 1600 m3"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(AssessmentGrain, GrainHeelOnTheBoxAgainstTheWallSidedIntercept) {
+  // A partly filled grain hold gives lambda0 = VHM / (SF Delta); the heel is the first
+  // intersection of the line lambda0 - 0.2 lambda0 phi/40deg with the hand GZ.
+  StabilityCurve c;
+  c.gz = handGz;
+  c.maxHeel = 90 * kDeg;
+  const double l0 = 0.2;
+  const GrainHeel g = grainHeel(c, l0, 0.8 * l0);
+  ASSERT_TRUE(g.found);
+  EXPECT_NEAR(handGz(g.heel), l0 - 0.2 * l0 * g.heel / (40 * kDeg), 1e-10);
+  EXPECT_NEAR(g.areaTo, 40 * kDeg, 1e-12);  // GZ - arm still grows at 40 deg
+  const double res = simpson([&](double p) { return handGz(p) - (l0 - 0.2 * l0 * p / (40 * kDeg)); }, g.heel, 40 * kDeg);
+  EXPECT_LT(std::fabs(g.residualArea - res) / res, 1e-4);
+}
+
+TEST(AssessmentExamples, EveryShippedConditionAssesses) {
+  const char* src = std::getenv("BULKSHIFT_SOURCE_DIR");
+  ASSERT_NE(src, nullptr);
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(src) / "examples" / "conditions")) {
+    if (e.path().extension() != ".json") continue;
+    ++n;
+    SCOPED_TRACE(e.path().string());
+    AssessmentRequest req;
+    req.condition = loadCondition(e.path().string());
+    NullProgress p;
+    CancelToken cancel;
+    const AssessmentResult r = runAssessment(req, p, cancel);
+    EXPECT_GT(r.report.findings.size(), 20u);
+    EXPECT_GT(r.details.gmFluid, 0.0);
+    for (const auto& f : r.report.findings) EXPECT_FALSE(f.ruleId.empty());
+  }
+  EXPECT_GE(n, 3);
+}
+
+TEST(AssessmentCondition, EveryProblemAtOnceWithItsPointer) {
+  nlohmann::json j = boxCondition();
+  j["ship"]["block_coefficient"] = 1.5;
+  j["ship"]["windage_area_m2"] = "big";
+  j["holds"] = nlohmann::json::parse(R"([{"name": "h", "section_m": [[-5,1],[5,1],[5,9],[-5,9]], "length_m": 10,
+      "fill": {"height_m": 4, "mass_t": 3}, "cargo": {"bcsn": "X", "group": "D", "cohesive": false,
+      "bulk_density_t_per_m3": 0.8, "angle_of_repose_deg": 30}}])");
+  try {
+    (void)parseCondition(j, "c.json", "");
+    FAIL() << "accepted";
+  } catch (const core::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("c.json: /ship/block_coefficient: expected a number in (0, 1], got 1.5"), std::string::npos) << m;
+    EXPECT_NE(m.find("c.json: /ship/windage_area_m2: expected"), std::string::npos) << m;
+    EXPECT_NE(m.find("c.json: /holds/0/fill: expected exactly one of mass_t, volume_m3, height_m"), std::string::npos) << m;
+    EXPECT_NE(m.find("c.json: /holds/0/cargo/group: expected \"A\", \"B\", \"C\" or \"A and B\", got \"D\""), std::string::npos) << m;
+    EXPECT_NE(m.find("c.json: /holds/0/cargo/aor_method: expected the method"), std::string::npos) << m;
+  }
+  // An inline vessel's own errors point into /ship/vessel.
+  j = boxCondition();
+  j["ship"]["vessel"]["hull"]["beam_m"] = -1;
+  try {
+    (void)parseCondition(j, "c.json", "");
+    FAIL() << "accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("c.json: /ship/vessel/hull/beam_m"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace bulkshift::assess
