@@ -142,6 +142,7 @@ ConditionPage::ConditionPage(Project& project, QWidget* parent) : QWidget(parent
   auto* split = new QSplitter(Qt::Vertical, this);
   split->setObjectName(QStringLiteral("conditionSplitter"));
   auto* scroll = new QScrollArea(split);
+  m_scroll = scroll;
   scroll->setWidgetResizable(true);
   m_formHost = new QWidget(scroll);
   m_formLayout = new QVBoxLayout(m_formHost);
@@ -152,6 +153,7 @@ ConditionPage::ConditionPage(Project& project, QWidget* parent) : QWidget(parent
   split->addWidget(m_diagList);
   split->setStretchFactor(0, 4);
   split->setStretchFactor(1, 1);
+  split->setSizes({600, 110});
   outer->addWidget(split);
   connect(m_diagList, &QListWidget::itemActivated, this, [this](QListWidgetItem* it) {
     const std::string ptr = it->data(Qt::UserRole).toString().toStdString();
@@ -290,6 +292,7 @@ bool ConditionPage::edit(const std::string& pointer, const QString& text) {
   if (!e) return false;
   e->setText(text);
   commit(pointer);
+  m_scroll->ensureWidgetVisible(e, 50, 120);
   return true;
 }
 

@@ -10,6 +10,7 @@
 class QLabel;
 class QLineEdit;
 class QListWidget;
+class QScrollArea;
 class QVBoxLayout;
 
 namespace bulkshift::gui {
@@ -39,6 +40,7 @@ class ConditionPage final : public QWidget {
   void commit(const std::string& pointer);
   Project& m_project;
   QWidget* m_formHost = nullptr;
+  QScrollArea* m_scroll = nullptr;
   QVBoxLayout* m_formLayout = nullptr;
   QLabel* m_kindLabel = nullptr;
   QListWidget* m_diagList = nullptr;

@@ -55,11 +55,11 @@ int screenshotTour(MainWindow& w, const QString& dir, const QString& sourceDir) 
   w.conditionPage()->edit("/material/friction", QStringLiteral("0.5"));
   // a short tilt: one seed, tilted to 30 degrees (docs/gui.md)
   w.showPage(MainWindow::Tilt);
-  if (!w.tiltPage()->run({QStringLiteral("/tilt/seeds=2"), QStringLiteral("/tilt/max_angle_deg=30")}, &error)) {
+  if (!w.tiltPage()->run({QStringLiteral("/tilt/seeds=2")}, &error)) {
     std::fprintf(stderr, "bulkshift-gui: %s\n", qPrintable(error));
     return 1;
   }
-  waitFor([&] { return !w.tiltPage()->isRunning() || w.tiltPage()->progressValue() > 650; }, 600000);
+  waitFor([&] { return !w.tiltPage()->isRunning() || w.tiltPage()->progressValue() > 700; }, 600000);
   ok = grab(QStringLiteral("03-tilt-running")) && ok;
   waitFor([&] { return !w.tiltPage()->isRunning(); }, 900000);
   ok = grab(QStringLiteral("04-tilt-done")) && ok;

@@ -201,6 +201,7 @@ void TiltPage::onFinished() {
   } else if (last.hasValue) {
     m_result = last.value;
     m_liveAngle.reset();
+    m_particles->setCaption(tr("no critical angle reached: snapshots are taken at heap formation and bulk sliding"));
     showResult(last.value, false);
     m_project.setResult("tilt", last.value.toJson());
     const auto done = last.value.seeds.size();
