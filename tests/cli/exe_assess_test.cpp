@@ -11,6 +11,8 @@
 #include <thread>
 #include <vector>
 
+#include <map>
+
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -187,4 +189,18 @@ TEST(ExeAssess, JsonOnlyWritesNoHtml) {
     if (f["rule_id"].get<std::string>().rfind("is2008.", 0) == 0) {
       EXPECT_EQ(f["verdict"], "N/A") << f["rule_id"];
     }
+}
+
+TEST(ExeAssess, SimulatedRollReplacesTheManualMargins) {
+  Sandbox s;
+  // The seed barge's roll case is a frozen block cargo: a fraction of a second.
+  const Outcome r = s.run({"assess", kSource + "/examples/conditions/paper-barge.json", "--out", "o", "--simulate", "roll"});
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(s.dir() / "o" / "report.json"));
+  std::map<std::string, std::string> v;
+  for (const auto& f : j["findings"]) v[f["rule_id"].get<std::string>()] = f["verdict"].get<std::string>();
+  EXPECT_EQ(v["bulkshift.m1_residual"], "PASS");
+  EXPECT_EQ(v["bulkshift.m2_energy"], "PASS");
+  EXPECT_EQ(v["bulkshift.m3_amplitude"], "MANUAL");  // the case does not enable the critical-amplitude search
+  EXPECT_TRUE(fs::exists(s.dir() / "o" / "roll" / "result.json"));
 }

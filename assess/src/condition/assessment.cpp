@@ -526,7 +526,7 @@ void addSections(rules::Report& r, const LoadingCondition& c, const AssessmentRe
 
 /// N/A findings of the tool's own criteria whose simulation fact is missing become MANUAL:
 /// the criterion was not checked, which the report must say.
-void markNotSimulated(std::vector<rules::Finding>& fs, const rules::FactSheet& sheet) {
+void markNotSimulated(std::vector<rules::Finding>& fs, const rules::FactSheet& sheet, bool rollRan) {
   static const std::vector<std::pair<std::string, std::string>> needs{
       {"bulkshift.m1_residual", "capsize.m1_margin"},
       {"bulkshift.m2_energy", "capsize.m2_energy_margin_min"},
@@ -546,7 +546,11 @@ void markNotSimulated(std::vector<rules::Finding>& fs, const rules::FactSheet& s
       f.missing = {fact};
       f.message = "not simulated: " + fact + " comes from " +
                   (fact.rfind("tilt.", 0) == 0 ? std::string("a virtual tilting test (--simulate tilt, or /holds/i/cargo/dem)")
-                                               : std::string("a coupled roll run (--simulate roll)")) +
+                   : rollRan && fact == "capsize.m3_amplitude_ratio_min"
+                       ? std::string("the critical-amplitude search, which the roll case does not enable "
+                                     "(/margins/critical_amplitude/enabled)")
+                   : rollRan ? std::string("a coupled roll run, which did not give it (see the warnings)")
+                             : std::string("a coupled roll run (--simulate roll)")) +
                   "; this criterion was not checked";
     }
   }
@@ -615,6 +619,7 @@ AssessmentResult runAssessment(const AssessmentRequest& req, ProgressSink& progr
       sim.paragraphs.push_back("Tilt requested, but no hold names a tilt case.");
     }
   }
+  bool rollRan = false;
   if (doRoll) {
     if (c.simulate.rollCase.empty()) {
       d.warnings.push_back("--simulate roll: the condition names no roll case (/simulations/roll_case); M1-M3 not checked");
@@ -634,6 +639,7 @@ AssessmentResult runAssessment(const AssessmentRequest& req, ProgressSink& progr
       if (!req.outDir.empty()) rr.outDir = (out / "roll").string();
       progress.progress(0.5, "roll");
       const RollResult rol = runRoll(rr, progress, cancel);
+      rollRan = true;
       const std::string srcR = "coupled roll " + c.simulate.rollCase;
       const double amp = rol.response.valid ? rol.response.meanAmplitude : rol.series.maxAbsRoll;
       s.setNumber("roll.expected_amplitude_deg", amp * kRad, "deg", Provenance::Simulated,
@@ -666,7 +672,7 @@ AssessmentResult runAssessment(const AssessmentRequest& req, ProgressSink& progr
   const rules::Catalogue cat =
       rules::Catalogue::load(req.catalogueRoot.empty() ? rules::Catalogue::defaultRoot() : fs::path(req.catalogueRoot));
   std::vector<rules::Finding> findings = rules::evaluate(cat, s);
-  markNotSimulated(findings, s);
+  markNotSimulated(findings, s, rollRan);
 
   r.header.ship = c.ship.name.empty() ? "(unnamed ship)" : c.ship.name;
   r.header.condition = c.name;
