@@ -1,5 +1,6 @@
 // Tilt cases: a pour case (case_io.cpp) plus a "tilt" object, with every problem reported
 // as "<file>: <pointer>: expected <what>, got <value>" (docs/input-format.md, "Tilt cases").
+#include <cmath>
 #include <filesystem>
 #include <limits>
 
@@ -45,6 +46,7 @@ void readTilt(const Reporter& rep, const json* node, TiltRequest& t, std::uint64
   ObjectReader r(rep, node, "/tilt",
                  {"description", "protocol", "rate_deg_per_s", "max_angle_deg", "stop_after_failure_deg", "sample_deg",
                   "spin_up_deg", "step_deg", "step_rate_deg_per_s", "hold_ke_threshold", "min_hold_s", "max_hold_s",
+                  "coarse_step_deg", "coarse_quiet_share",
                   "seeds", "criteria", "output"},
                  "a tilt object");
   t.seeds = {baseSeed, baseSeed + 1, baseSeed + 2};
@@ -75,6 +77,18 @@ void readTilt(const Reporter& rep, const json* node, TiltRequest& t, std::uint64
   r.number("hold_ke_threshold", p.holdKeThreshold, Range::gt(0));
   r.number("min_hold_s", p.minHold, Range::ge(0));
   r.number("max_hold_s", p.maxHold, Range::gt(0));
+  if (const json* v = r.get("coarse_step_deg"); v != nullptr && !(v->is_number() && v->get<double>() == 0.0)) {
+    double c = p.coarseStepAngle;
+    if (degrees(r, "coarse_step_deg", c, Range::gt(0))) {
+      const double n = c / p.stepAngle;
+      if (std::fabs(n - std::round(n)) > 1e-9 * n || std::round(n) < 2.0)
+        rep.expected(r.pointer("coarse_step_deg"),
+                     "0 (off) or a whole multiple >= 2 of step_deg (" + detail::formatNumber(p.stepAngle / kDegToRad) + ")", v);
+      else
+        p.coarseStepAngle = std::round(n) * p.stepAngle;
+    }
+  }
+  r.number("coarse_quiet_share", p.coarseQuietShare, Range::between(0, false, 1, true));
   if (p.maxHold < p.minHold)
     rep.expected(r.pointer("max_hold_s"), "a number >= min_hold_s (" + detail::formatNumber(p.minHold) + ")",
                  r.get("max_hold_s"));
@@ -136,6 +150,21 @@ TiltRequest loadTiltCase(const std::string& path, const std::vector<std::string>
   applySets(doc, sets, path);
   const std::string baseDir = std::filesystem::path(path).parent_path().string();
   return parseTiltCase(doc, path, baseDir);
+}
+
+void applyTiltOverrides(TiltRequest& req, const TiltOverrides& o) {
+  if (o.protocol) req.protocol.kind = *o.protocol;
+  else if (o.rate) req.protocol.kind = TiltProtocolKind::Continuous;
+  if (o.rate) req.protocol.rate = *o.rate;
+  if (o.seeds) {
+    const std::uint64_t base = req.base.packing.seed;
+    req.seeds.clear();
+    for (int k = 0; k < *o.seeds; ++k) req.seeds.push_back(base + static_cast<std::uint64_t>(k));
+  }
+  if (o.threads) {
+    req.base.world.solver.threads = *o.threads;
+    if (req.base.document.is_object()) req.base.document["solver"]["threads"] = *o.threads;
+  }
 }
 
 }  // namespace bulkshift::assess

@@ -25,24 +25,6 @@ nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlo
 /// Degrees, rounded to 1e-9 deg (so that 30 deg does not print as 29.999999999999996).
 nlohmann::json deg(double x) { return num(std::round(x * kRadToDeg * 1e9) / 1e9); }
 
-nlohmann::json materialJson(const core::MaterialSpec& m) {
-  nlohmann::json j{{"name", m.name},
-                   {"density_kg_m3", m.density},
-                   {"youngs_modulus_pa", m.youngsModulus > 0 ? nlohmann::json(m.youngsModulus) : nlohmann::json(nullptr)},
-                   {"poisson_ratio", m.poissonRatio},
-                   {"restitution", m.restitution},
-                   {"friction_static", m.frictionStatic},
-                   {"friction_dynamic", m.frictionDynamic},
-                   {"rolling_friction", m.rollingFriction},
-                   {"rolling_damping", m.rollingDamping},
-                   {"tangential_damping", m.tangentialDamping}};
-  if (m.kn) j["kn"] = *m.kn;
-  if (m.gammaN) j["gamma_n"] = *m.gammaN;
-  if (m.gammaS) j["gamma_s"] = *m.gammaS;
-  if (m.kt) j["kt"] = *m.kt;
-  return j;
-}
-
 nlohmann::json estimateJson(const AngleEstimate& e, const std::vector<TiltSample>& cv) {
   nlohmann::json j{{"found", e.found}, {"angle_deg", e.found ? deg(e.angle) : nlohmann::json(nullptr)}};
   if (e.found) {
@@ -141,6 +123,8 @@ nlohmann::json TiltResult::toJson() const {
     pj["hold_ke_threshold"] = p.holdKeThreshold;
     pj["min_hold_s"] = p.minHold;
     pj["max_hold_s"] = p.maxHold;
+    pj["coarse_step_deg"] = deg(p.coarseStepAngle);
+    pj["coarse_quiet_share"] = p.coarseQuietShare;
     pj["drive"] = "gravity turned in the box frame (quasi-static; tilt_rate_deg_per_s = 0 stands for this limit)";
   }
   j["protocol"] = pj;
@@ -157,8 +141,8 @@ nlohmann::json TiltResult::toJson() const {
                    {"heap_formation", heapCriterionText(c)},
                    {"repose", reposeCriterionText(c)},
                    {"surface_after_failure", surfaceCriterionText(c)}};
-  j["material"] = materialJson(material);
-  j["wall_material"] = materialJson(wallMaterial);
+  j["material"] = materialToJson(material);
+  j["wall_material"] = materialToJson(wallMaterial);
   if (caseDocument.is_object() && caseDocument.contains("container")) j["container"] = caseDocument["container"];
   j["time_step_s"] = timeStep;
   // IMSBC reporting: the mean of the tests to half a degree; the shipboard conversion.
@@ -184,6 +168,8 @@ nlohmann::json TiltResult::toJson() const {
                       {"steps", s.steps},
                       {"wall_seconds", s.wallSeconds},
                       {"stopped_early", s.stoppedEarly},
+                      {"coarse_steps", s.coarseSteps},
+                      {"coarse_rejected_at_deg", s.coarseRejectedAt >= 0 ? deg(s.coarseRejectedAt) : nlohmann::json(nullptr)},
                       {"final_angle_deg", s.curve.empty() ? nlohmann::json(nullptr) : deg(s.curve.back().angle)},
                       {"heap_formation", estimateJson(s.angles.heapFormation, s.curve)},
                       {"repose", estimateJson(s.angles.repose, s.curve)},

@@ -4,7 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <atomic>
 #include <deque>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
 #include <filesystem>
 #include <limits>
 #include <string>
@@ -47,10 +53,37 @@ struct Frame {
   }
 };
 
+/// The seeds' progress, merged: each seed's own fraction, the mean of them reported, so
+/// that seeds running side by side give one steady progress line. Thread safe.
+class SeedProgress {
+ public:
+  SeedProgress(ProgressSink& outer, std::size_t seeds) : outer_(outer), f_(seeds, 0.0) {}
+  void report(std::size_t seed, double local, const std::string& stage) {
+    const std::lock_guard<std::mutex> lock(mu_);
+    f_[seed] = std::clamp(local, 0.0, 1.0);
+    double sum = 0.0;
+    for (double v : f_) sum += v;
+    outer_.progress(sum / static_cast<double>(f_.size()),
+                    "seed " + std::to_string(seed + 1) + "/" + std::to_string(f_.size()) + " " + stage);
+  }
+
+ private:
+  ProgressSink& outer_;
+  std::mutex mu_;
+  std::vector<double> f_;
+};
+
+/// The user's cancel, or another seed's failure (seeds running side by side stop together).
+struct Stop {
+  const CancelToken& user;
+  std::atomic<bool> failed{false};
+  bool cancelled() const { return user.cancelled() || failed.load(std::memory_order_relaxed); }
+};
+
 class SeedRun {
  public:
   SeedRun(const Model& m, const Model& pourModel, const TiltRequest& req, std::uint64_t seed, std::size_t seedIndex,
-          ProgressSink& progress, const CancelToken& cancel)
+          SeedProgress& progress, const Stop& cancel)
       : m_(m), pourModel_(pourModel), req_(req), p_(req.protocol), c_(req.criteria), seedIndex_(seedIndex), progress_(progress),
         cancel_(cancel), ws_(makeWorkspace(pourModel)) {
     out_.seed = seed;
@@ -75,8 +108,8 @@ class SeedRun {
   const TiltProtocol& p_;
   const TiltCriteria& c_;
   std::size_t seedIndex_;
-  ProgressSink& progress_;
-  const CancelToken& cancel_;
+  SeedProgress& progress_;
+  const Stop& cancel_;
   State s_;
   WorkspacePtr ws_;
   TiltSeedResult out_;
@@ -120,11 +153,7 @@ class SeedRun {
     return in;
   }
 
-  void report(double local, const std::string& stage) {
-    const double n = static_cast<double>(req_.seeds.size());
-    progress_.progress((static_cast<double>(seedIndex_) + std::clamp(local, 0.0, 1.0)) / n,
-                       "seed " + std::to_string(seedIndex_ + 1) + "/" + std::to_string(req_.seeds.size()) + " " + stage);
-  }
+  void report(double local, const std::string& stage) { progress_.report(seedIndex_, local, stage); }
 
   void checkCancel() const {
     if (cancel_.cancelled()) throw Cancelled{};
@@ -407,39 +436,108 @@ class SeedRun {
   }
 
   // ---- step-and-relax: gravity turned by a step in the box frame, then held ----
-  void runSteps() {
-    for (std::size_t k = 1;; ++k) {
-      const double from = angle_;
-      const double to = std::min(static_cast<double>(k) * p_.stepAngle, p_.maxAngle);
-      const double turnTime = (to - from) / p_.stepRate;
-      const double t0 = s_.time;
-      std::uint64_t n = 0;
-      for (;;) {
-        const double tt = s_.time + m_.dt - t0;
-        const double th = tt >= turnTime ? to : from + (to - from) * tt / turnTime;
-        step(m_, s_, *ws_, inputs(th, 0.0, true));
-        angle_ = th;
-        ++n;
-        if (n % probeEvery_ == 0) probe();
-        if (tt >= turnTime) break;
-      }
-      angle_ = to;
-      const double h0 = s_.time;
-      bool settled = false;
-      for (n = 0;; ++n) {
-        step(m_, s_, *ws_, inputs(to, 0.0, true));
-        if ((n + 1) % probeEvery_ == 0) {
-          const double rel = probe();
-          const double held = s_.time - h0;
-          if (held >= p_.minHold && rel < p_.holdKeThreshold) {
-            settled = true;
-            break;
-          }
-          if (held >= p_.maxHold) break;
+  /// Turns gravity (box frame) from the current tilt to `to` at stepRate, then holds until
+  /// the mean KE per particle is below the threshold (after minHold) or for maxHold.
+  /// Returns the hold time; `settled` tells which ended it.
+  double stepTo(double to, bool& settled) {
+    const double from = angle_;
+    const double turnTime = (to - from) / p_.stepRate;
+    const double t0 = s_.time;
+    std::uint64_t n = 0;
+    for (;;) {
+      const double tt = s_.time + m_.dt - t0;
+      const double th = tt >= turnTime ? to : from + (to - from) * tt / turnTime;
+      step(m_, s_, *ws_, inputs(th, 0.0, true));
+      angle_ = th;
+      ++n;
+      if (n % probeEvery_ == 0) probe();
+      if (tt >= turnTime) break;
+    }
+    angle_ = to;
+    const double h0 = s_.time;
+    settled = false;
+    for (n = 0;; ++n) {
+      step(m_, s_, *ws_, inputs(to, 0.0, true));
+      if ((n + 1) % probeEvery_ == 0) {
+        const double rel = probe();
+        const double held = s_.time - h0;
+        if (held >= p_.minHold && rel < p_.holdKeThreshold) {
+          settled = true;
+          break;
         }
+        if (held >= p_.maxHold) break;
       }
-      probe();
-      sample(s_.time - h0, settled);
+    }
+    probe();
+    return s_.time - h0;
+  }
+
+  /// Mass fraction that moved more than moveDisplacement d_mean (box frame) since the last
+  /// sample, spilled particles included (as sample() counts it).
+  double movedSinceSample() const {
+    const Frame f(s_.container, pivot_);
+    const double dMove = c_.moveDisplacement * m_.dMean;
+    double moved = removedInWindow_;
+    for (std::size_t k = 0; k < s_.size(); ++k) {
+      const auto id = s_.id[k];
+      const Vec2 q = f.toLocal(s_.x[k], s_.y[k]);
+      const double dx = q.x() - refX_[id], dy = q.y() - refY_[id];
+      if (dx * dx + dy * dy > dMove * dMove) moved += massById_[id];
+    }
+    return mass0_ > 0 ? moved / mass0_ : 0.0;
+  }
+
+  /// What a rejected coarse step restores.
+  struct Saved {
+    State state;
+    std::vector<double> refX, refY, keMax;
+    std::vector<char> present;
+    double removedMass, removedMx, removedMy, removedInWindow, windowKeMax, angle;
+  };
+  Saved save() const {
+    return {s_, refX_, refY_, keMax_, present_, removedMass_, removedMx_, removedMy_, removedInWindow_, windowKeMax_, angle_};
+  }
+  void restore(Saved&& v) {
+    s_ = std::move(v.state);
+    refX_ = std::move(v.refX);
+    refY_ = std::move(v.refY);
+    keMax_ = std::move(v.keMax);
+    present_ = std::move(v.present);
+    removedMass_ = v.removedMass;
+    removedMx_ = v.removedMx;
+    removedMy_ = v.removedMy;
+    removedInWindow_ = v.removedInWindow;
+    windowKeMax_ = v.windowKeMax;
+    angle_ = v.angle;
+    invalidate(*ws_);
+  }
+
+  void runSteps() {
+    const double fine = p_.stepAngle;
+    // Tilts on the grid k x stepAngle (rounded, so that coarse steps land on it too).
+    auto gridAfter = [&](double a, double by) {
+      return std::min(std::round((a + by) / fine) * fine, p_.maxAngle);
+    };
+    bool coarse = p_.coarseStepAngle > 0.0;
+    const double quiet = p_.coarseQuietShare * c_.heapLayers * m_.dMean / out_.scales.bedHeight;
+    for (;;) {
+      bool settled = false;
+      double hold = 0.0;
+      if (coarse && gridAfter(angle_, p_.coarseStepAngle) > gridAfter(angle_, fine)) {
+        Saved before = save();
+        hold = stepTo(gridAfter(angle_, p_.coarseStepAngle), settled);
+        if (movedSinceSample() < quiet && removedInWindow_ == 0.0 && settled) {
+          ++out_.coarseSteps;
+        } else {
+          restore(std::move(before));
+          coarse = false;
+          out_.coarseRejectedAt = angle_;
+          continue;
+        }
+      } else {
+        hold = stepTo(gridAfter(angle_, fine), settled);
+      }
+      sample(hold, settled);
       report(0.1 + 0.9 * angle_ / p_.maxAngle, "step " + fmtDeg(angle_) + " deg");
       if (done()) break;
     }
@@ -505,18 +603,57 @@ TiltResult runTilt(const TiltRequest& req, ProgressSink& progress, const CancelT
   for (const auto& sg : model->segments) r.wallSegments.push_back({sg.a.x(), sg.a.y(), sg.b.x(), sg.b.y()});
   for (const auto& w : warn.items) r.warnings.push_back(w.path + ": " + w.message);
   if (!req.outDir.empty()) fs::create_directories(req.outDir);
-  for (std::size_t k = 0; k < req.seeds.size(); ++k) {
-    try {
-      SeedRun run(*model, *pourModel, req, req.seeds[k], k, progress, cancel);
-      r.seeds.push_back(run.run());
-    } catch (const Cancelled&) {
-      if (!req.outDir.empty() && !r.seeds.empty()) {
-        r.complete = false;
-        summarizeTilt(r);
-        writeTiltOutputs(r, req.outDir);
+  // Seeds run side by side, one thread each, when there are threads to spare: the DEM is
+  // bit-identical for any thread count, so this only changes the wall time. Otherwise one
+  // seed at a time with all the threads.
+  const std::size_t nSeeds = req.seeds.size();
+  const int threads = std::max(1, req.base.world.solver.threads);
+  const std::size_t workers = std::min<std::size_t>(nSeeds, static_cast<std::size_t>(threads));
+  std::shared_ptr<const Model> runModel = model, runPour = pourModel;
+  if (workers > 1) {
+    WorldSpec one = req.base.world;
+    one.solver.threads = 1;
+    runModel = compile(one);
+    runPour = compile(pourWorld(one, *runModel));
+  }
+  SeedProgress seedProgress(progress, nSeeds);
+  Stop stop{cancel};
+  std::vector<std::optional<TiltSeedResult>> done(nSeeds);
+  std::vector<std::exception_ptr> errors(nSeeds);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < nSeeds;) {
+      if (stop.cancelled()) return;
+      try {
+        SeedRun run(*runModel, *runPour, req, req.seeds[k], k, seedProgress, stop);
+        done[k] = run.run();
+      } catch (const Cancelled&) {
+        return;
+      } catch (...) {
+        errors[k] = std::current_exception();
+        stop.failed = true;
+        return;
       }
-      throw;
     }
+  };
+  if (workers > 1) {
+    std::vector<std::thread> pool;
+    for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(work);
+    for (auto& t : pool) t.join();
+  } else {
+    work();
+  }
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (auto& d : done)
+    if (d) r.seeds.push_back(std::move(*d));
+  if (r.seeds.size() < nSeeds) {  // cancelled: keep what finished
+    if (!req.outDir.empty() && !r.seeds.empty()) {
+      r.complete = false;
+      summarizeTilt(r);
+      writeTiltOutputs(r, req.outDir);
+    }
+    throw Cancelled{};
   }
   summarizeTilt(r);
   if (!req.outDir.empty()) writeTiltOutputs(r, req.outDir);

@@ -51,6 +51,15 @@ struct TiltProtocol {
   double holdKeThreshold = 1e-5;
   double minHold = 0.02;  ///< s
   double maxHold = 1.0;   ///< s
+  /// Coarse steps while the bed is quiet (0: off): the tilt first tries a step of this many
+  /// rad (a whole multiple of stepAngle) from a saved state; the step is kept when, over
+  /// it, the mass that moved (moveDisplacement) is below coarseQuietShare x the heap
+  /// threshold and nothing spilled; otherwise the state is restored and the same range is
+  /// tilted in fine steps, which continue to the end. Quasi-statically the coarse step
+  /// reaches the state the fine steps would (nothing moved, the contacts are loaded
+  /// elastically); docs/tilting-test.md, "Coarse steps".
+  double coarseStepAngle = 0.0;
+  double coarseQuietShare = 0.25;
 };
 
 // ---- criteria ---------------------------------------------------------------------------
@@ -187,6 +196,8 @@ struct TiltSeedResult {
   double wallSeconds = 0.0;
   std::uint64_t steps = 0;
   bool stoppedEarly = false;          ///< stopped stopAfterFailure past the repose angle
+  std::size_t coarseSteps = 0;        ///< coarse steps kept (step-and-relax, coarse_step_deg)
+  double coarseRejectedAt = -1.0;     ///< rad: the tilt from which fine steps took over (-1: never)
 };
 
 struct TiltResult {
@@ -219,5 +230,16 @@ void writeTiltOutputs(const TiltResult& r, const std::string& dir);
 TiltRequest parseTiltCase(const nlohmann::json& doc, const std::string& file, const std::string& baseDir);
 /// Reads the file, applies the --set edits, parses.
 TiltRequest loadTiltCase(const std::string& path, const std::vector<std::string>& sets = {});
+
+/// The front ends' overrides of a tilt case (CLI --protocol/--rate/--seeds/--threads, GUI
+/// fields). A rate without a protocol selects the continuous protocol; seeds N means
+/// fill.seed, fill.seed+1, ...; threads also edits the case document kept for the output.
+struct TiltOverrides {
+  std::optional<TiltProtocolKind> protocol;
+  std::optional<double> rate;     ///< rad/s
+  std::optional<int> seeds;       ///< >= 1
+  std::optional<int> threads;     ///< >= 1
+};
+void applyTiltOverrides(TiltRequest& req, const TiltOverrides& o);
 
 }  // namespace bulkshift::assess
