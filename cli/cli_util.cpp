@@ -117,4 +117,29 @@ CaseArgs caseArgs(const boost::program_options::variables_map& vm) {
   return a;
 }
 
+void addTiltOverrideOptions(boost::program_options::options_description& d) {
+  namespace po = boost::program_options;
+  d.add_options()
+      ("rate", po::value<double>()->value_name("DEG_PER_S"),
+       "tilt rate, deg/s (overrides /tilt/rate_deg_per_s; without --protocol it selects the continuous protocol)")
+      ("protocol", po::value<std::string>()->value_name("continuous|step"), "tilting protocol (overrides /tilt/protocol)")
+      ("seeds", po::value<int>()->value_name("N"), "number of repeats with seeds fill.seed, fill.seed+1, ... (overrides /tilt/seeds)")
+      ("threads", po::value<int>()->value_name("N"), "threads (overrides /solver/threads)");
+}
+
+assess::TiltOverrides tiltOverrides(const boost::program_options::variables_map& vm) {
+  assess::TiltOverrides o;
+  if (vm.count("protocol")) {
+    const auto protocol = vm["protocol"].as<std::string>();
+    if (protocol == "step") o.protocol = assess::TiltProtocolKind::StepRelax;
+    else if (protocol == "continuous") o.protocol = assess::TiltProtocolKind::Continuous;
+    else throw UsageError("--protocol: expected one of continuous|step, got \"" + protocol + "\"");
+  }
+  if (vm.count("rate")) o.rate = checkNumber("rate", vm["rate"].as<double>(), {NumberRule::Kind::Positive}) * core::kDegToRad;
+  if (vm.count("seeds")) o.seeds = checkInteger("seeds", vm["seeds"].as<int>(), 1);
+  if (vm.count("threads")) o.threads = checkInteger("threads", vm["threads"].as<int>(), 1);
+  return o;
+}
+
 }  // namespace bulkshift::cli
+

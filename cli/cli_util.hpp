@@ -10,6 +10,9 @@
 #include <boost/program_options/variables_map.hpp>
 #include <nlohmann/json.hpp>
 
+#include <boost/program_options/options_description.hpp>
+
+#include "bulkshift/assess/tilt.hpp"
 #include "bulkshift/core/diagnostics.hpp"
 
 namespace bulkshift::cli {
@@ -55,5 +58,10 @@ struct CaseArgs {
 };
 /// Reads and checks them (UsageError naming the option).
 CaseArgs caseArgs(const boost::program_options::variables_map& vm);
+
+/// The tilt-case overrides shared by `tilt` and `calibrate`: --protocol, --rate, --seeds,
+/// --threads (defined here, read by tiltOverrides; UsageError names a bad option).
+void addTiltOverrideOptions(boost::program_options::options_description& d);
+assess::TiltOverrides tiltOverrides(const boost::program_options::variables_map& vm);
 
 }  // namespace bulkshift::cli

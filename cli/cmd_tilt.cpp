@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "bulkshift/assess/rate_study.hpp"
 #include "bulkshift/assess/tilt.hpp"
 #include "bulkshift/core/diagnostics.hpp"
 #include "bulkshift/core/vec.hpp"
@@ -19,14 +21,16 @@ namespace bulkshift::cli {
 void defineTilt(CommandOptions& opts) {
   opts.visible.add_options()
       ("out", po::value<std::string>()->value_name("DIR")->required(), "output folder (created if missing)")
-      ("rate", po::value<double>()->value_name("DEG_PER_S"),
-       "tilt rate, deg/s (overrides /tilt/rate_deg_per_s; without --protocol it selects the continuous protocol)")
-      ("protocol", po::value<std::string>()->value_name("continuous|step"), "tilting protocol (overrides /tilt/protocol)")
-      ("seeds", po::value<int>()->value_name("N"), "number of repeats with seeds fill.seed, fill.seed+1, ... (overrides /tilt/seeds)")
-      ("threads", po::value<int>()->value_name("N"), "threads (overrides /solver/threads)")
       ("set", po::value<std::vector<std::string>>()->value_name("POINTER=VALUE")->composing(),
        "edit the case before it is read, e.g. --set /material/friction=0.3 (repeatable)")
-      ("json", po::value<std::string>()->value_name("FILE"), "also write result.json to FILE");
+      ("json", po::value<std::string>()->value_name("FILE"), "also write result.json to FILE")
+      ("rate-study", po::value<std::string>()->value_name("R1,R2,..."),
+       "run the continuous test at each rate (deg/s) instead of one test: rate_study.json/.csv, rate_com.svg, rate_angles.svg")
+      ("rate-converge", po::bool_switch(),
+       "halve the rate from --rate (default 8 deg/s) until both angles change by less than --tolerance")
+      ("tolerance", po::value<double>()->value_name("DEG")->default_value(0.5), "rate convergence tolerance, deg")
+      ("with-step", po::bool_switch(), "rate study: also run the step-and-relax protocol (the quasi-static limit)");
+  addTiltOverrideOptions(opts.visible);
   opts.hidden.add_options()("case", po::value<std::string>(), "case file");
   opts.positional.add("case", 1);
 }
@@ -52,41 +56,61 @@ void row(const char* name, const assess::AngleStats& a) {
 }
 }  // namespace
 
+namespace {
+int runRateStudy(const po::variables_map& vm, const assess::TiltRequest& req, const assess::TiltOverrides& o) {
+  assess::RateStudyRequest rs;
+  rs.base = req;
+  rs.outDir = req.outDir;
+  rs.converge = vm["rate-converge"].as<bool>();
+  rs.includeStep = vm["with-step"].as<bool>();
+  rs.tolerance = checkNumber("tolerance", vm["tolerance"].as<double>(), {NumberRule::Kind::Positive}) * core::kDegToRad;
+  if (vm.count("rate-study")) {
+    if (rs.converge) throw UsageError("--rate-study and --rate-converge: give one of them");
+    std::vector<std::string> items;
+    std::string item;
+    std::stringstream in(vm["rate-study"].as<std::string>());
+    while (std::getline(in, item, ',')) items.push_back(item);
+    for (double r : parseNumberList("rate-study", items))
+      rs.rates.push_back(checkNumber("rate-study", r, {NumberRule::Kind::Positive}) * core::kDegToRad);
+  } else {
+    rs.rates = {o.rate ? *o.rate : 8.0 * core::kDegToRad};
+  }
+  assess::CancelToken cancel;
+  assess::RateStudyResult r;
+  {
+    const SignalCancel signals(cancel);
+    TerminalProgress progress;
+    try {
+      r = assess::runRateStudy(rs, progress, cancel);
+    } catch (const assess::Cancelled&) {
+      progress.finish();
+      std::fprintf(stderr, "bulkshift: cancelled; the finished rates are in %s\n", req.outDir.c_str());
+      return kExitCancelled;
+    }
+  }
+  std::printf("rate study (%s), %zu seed(s)\n", rs.converge ? "convergence" : "list", req.seeds.size());
+  std::printf("%16s %10s %10s %10s %10s %14s\n", "rate (deg/s)", "heap", "std", "repose", "std", "flow after (d)");
+  for (const auto& p : r.points)
+    std::printf("%16s %10s %10s %10s %10s %14.3g\n", p.rate > 0 ? deg(p.rate, "%g").c_str() : "step", deg(p.heap.mean).c_str(),
+                deg(p.heap.stdev).c_str(), deg(p.repose.mean).c_str(), deg(p.repose.stdev).c_str(), p.flowMean);
+  std::printf("%s\n", r.status.c_str());
+  std::printf("result    %s\n", (std::filesystem::path(req.outDir) / "rate_study.json").string().c_str());
+  if (vm.count("json")) writeJsonFile(vm["json"].as<std::string>(), r.toJson());
+  return rs.converge && !r.converged ? kExitRunFailed : kExitOk;
+}
+}  // namespace
+
 int runTilt(const po::variables_map& vm) {
   const CaseArgs args = caseArgs(vm);
   const std::string& casePath = args.casePath;
   const std::string& outDir = args.outDir;
   const std::vector<std::string>& sets = args.sets;
   const std::string& jsonPath = args.jsonPath;
-  std::string protocol;
-  if (vm.count("protocol")) {
-    protocol = vm["protocol"].as<std::string>();
-    if (protocol != "continuous" && protocol != "step")
-      throw UsageError("--protocol: expected one of continuous|step, got \"" + protocol + "\"");
-  }
-  double rate = 0.0;
-  if (vm.count("rate")) rate = checkNumber("rate", vm["rate"].as<double>(), {NumberRule::Kind::Positive});
-  int seeds = 0;
-  if (vm.count("seeds")) seeds = checkInteger("seeds", vm["seeds"].as<int>(), 1);
-  int threads = 0;
-  if (vm.count("threads")) threads = checkInteger("threads", vm["threads"].as<int>(), 1);
-
   assess::TiltRequest req = assess::loadTiltCase(casePath, sets);
-  if (!protocol.empty())
-    req.protocol.kind = protocol == "step" ? assess::TiltProtocolKind::StepRelax : assess::TiltProtocolKind::Continuous;
-  else if (rate > 0.0)
-    req.protocol.kind = assess::TiltProtocolKind::Continuous;
-  if (rate > 0.0) req.protocol.rate = rate * core::kDegToRad;
-  if (seeds > 0) {
-    const std::uint64_t base = req.base.packing.seed;
-    req.seeds.clear();
-    for (int k = 0; k < seeds; ++k) req.seeds.push_back(base + static_cast<std::uint64_t>(k));
-  }
-  if (threads > 0) {
-    req.base.world.solver.threads = threads;
-    if (req.base.document.is_object()) req.base.document["solver"]["threads"] = threads;
-  }
+  const auto overrides = tiltOverrides(vm);
+  assess::applyTiltOverrides(req, overrides);
   req.outDir = outDir;
+  if (vm.count("rate-study") || vm["rate-converge"].as<bool>()) return runRateStudy(vm, req, overrides);
 
   assess::CancelToken cancel;
   assess::TiltResult r;

@@ -925,6 +925,26 @@ core::MaterialSpec parseMaterial(const nlohmann::json& doc, const std::string& p
   return readMaterial(rep, node, pointer);
 }
 
+nlohmann::json materialToJson(const core::MaterialSpec& m) {
+  json j{{"schema", "bulkshift.material/1"},
+         {"name", m.name},
+         {"density_kg_m3", m.density},
+         {"youngs_modulus_pa", m.youngsModulus > 0 ? json(m.youngsModulus) : json(nullptr)},
+         {"poisson_ratio", m.poissonRatio},
+         {"restitution", m.restitution},
+         {"restitution_speed_m_s", m.restitutionSpeed},
+         {"friction_static", m.frictionStatic},
+         {"friction_dynamic", m.frictionDynamic},
+         {"rolling_friction", m.rollingFriction},
+         {"rolling_damping", m.rollingDamping},
+         {"tangential_damping", m.tangentialDamping}};
+  if (m.kn) j["kn"] = *m.kn;
+  if (m.gammaN) j["gamma_n"] = *m.gammaN;
+  if (m.gammaS) j["gamma_s"] = *m.gammaS;
+  if (m.kt) j["kt"] = *m.kt;
+  return j;
+}
+
 core::MaterialSpec loadMaterialFile(const std::string& path) {
   const json doc = loadJsonOrThrow(path);
   core::Diagnostics diag;

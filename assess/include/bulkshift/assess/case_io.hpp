@@ -33,6 +33,9 @@ struct CaseSpec {
 core::MaterialSpec parseMaterial(const nlohmann::json& doc, const std::string& pointer, core::Diagnostics& diag);
 /// Reads a material file; throws core::InputError (messages prefixed with the file name).
 core::MaterialSpec loadMaterialFile(const std::string& path);
+/// The material as a material-file object (docs/input-format.md, "Materials"): every field
+/// explicit, so that loadMaterialFile of it gives the same MaterialSpec back.
+nlohmann::json materialToJson(const core::MaterialSpec& m);
 /// Applies "POINTER=VALUE" edits (VALUE parsed as JSON, else taken as a string).
 void applySets(nlohmann::json& doc, const std::vector<std::string>& sets, const std::string& file);
 /// Parses a case document; relative material file references resolve against baseDir.
