@@ -90,6 +90,15 @@ void readRoll(const Reporter& rep, const json* node, RollRequest& q) {
   degrees(r, "initial_heel_deg", q.run.phi0, Range::between(-90, true, 90, true));
   degrees(r, "initial_rate_deg_per_s", q.run.rate0, Range::any());
   r.number("sample_interval_s", q.run.sampleInterval, Range::gt(0));
+  // The history keeps a sample every sample_interval_s: refuse a run whose history would
+  // exhaust the memory (or that would run for days) up front.
+  if (constexpr double kMaxSamples = 1e7; q.run.duration / q.run.sampleInterval > kMaxSamples) {
+    const std::string_view key = r.has("duration_s") ? "duration_s" : "sample_interval_s";
+    rep.expected(r.pointer(key),
+                 "at most 1e7 samples (duration_s / sample_interval_s; " + detail::formatNumber(q.run.duration) + " s / " +
+                     detail::formatNumber(q.run.sampleInterval) + " s)",
+                 r.get(key));
+  }
   r.number("steady_periods", q.steady.periods, Range::gt(0));
   r.boolean("stop_at_capsize", q.run.stopAtCapsize);
 }
@@ -479,6 +488,7 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
       w.amplitude = a;
       w.phase = phase;
       RollRunSettings s2 = set;
+      s2.observer.reset();  // the bisection runs are not shown
       s2.duration = cs.duration;
       s2.stopAtCapsize = true;
       s2.phi0 = 0.0;

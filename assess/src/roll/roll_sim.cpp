@@ -1,6 +1,7 @@
 // The roll equation (eq. (2) of the seed) with frozen or granular cargo, in lock step with
 // the DEM, and its energy ledger (roll.hpp, docs/roll.md).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -268,6 +269,7 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
   out.energyInput = input0;
   out.minEnergyMargin = limit > 0 ? std::numeric_limits<double>::infinity() : kNaN;
 
+  RollObserver* const observer = set.observer.get();
   auto record = [&] {
     RollSample r;
     r.t = t;
@@ -306,9 +308,44 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
       if (r.energyMargin < 0 && out.energyMarginNegativeTime < 0) out.energyMarginNegativeTime = t;
     }
     out.samples.push_back(r);
+    if (observer) observer->sample(r.t, r.phi, r);
+  };
+  // Live frames for the observer (reads the state only), at most every frameInterval s of wall time.
+  bool framed = false;
+  std::chrono::steady_clock::time_point lastFrame{};
+  auto observeFrame = [&] {
+    const auto now = std::chrono::steady_clock::now();
+    if (framed && std::chrono::duration<double>(now - lastFrame).count() < set.frameInterval) return;
+    framed = true;
+    lastFrame = now;
+    RollFrame f;
+    f.t = t;
+    f.phi = phi;
+    if (granular) {
+      const State& s = granular->state;
+      const Vec2 pv = granular->model->spec.container.pivot;
+      const double wr = s.container.angularVelocity;
+      const Vec2 p = s.container.pivotWorld;
+      const double keScale = g * granular->model->dMean;
+      f.motionSpeed = keScale > 0 ? granular->motionSpeed / std::sqrt(keScale) : 0.0;
+      f.x.reserve(s.size());
+      f.y.reserve(s.size());
+      f.r.reserve(s.size());
+      f.ke.reserve(s.size());
+      for (std::size_t k = 0; k < s.size(); ++k) {
+        const Vec2 q = s.container.toLocal({s.x[k], s.y[k]}, pv);
+        const double vx = s.vx[k] + wr * (s.y[k] - p.y()), vy = s.vy[k] - wr * (s.x[k] - p.x());
+        f.x.push_back(static_cast<float>(q.x()));
+        f.y.push_back(static_cast<float>(q.y()));
+        f.r.push_back(static_cast<float>(s.radius[k]));
+        f.ke.push_back(static_cast<float>(keScale > 0 ? 0.5 * (vx * vx + vy * vy) / keScale : 0.0));
+      }
+    }
+    observer->frame(phi, f);
   };
 
   record();
+  if (observer) observeFrame();
   const std::uint64_t nSteps = static_cast<std::uint64_t>(std::ceil(set.duration / dt - 1e-9));
   const std::uint64_t sampleEvery = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(set.sampleInterval / dt)));
   const std::uint64_t reportEvery = std::max<std::uint64_t>(1, std::min<std::uint64_t>(sampleEvery * 10, 20000));
@@ -351,6 +388,7 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
       out.energyInput = input0 + waveGross;
       record();
     }
+    if (observer && (granular || n % 64 == 0)) observeFrame();
     if (capsize && !out.capsized) {
       out.capsized = true;
       out.capsizeTime = t;
@@ -361,6 +399,10 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
       if (cancel.cancelled()) throw Cancelled{};
       progress.progress(t / set.duration, granular ? "roll (granular)" : "roll (frozen)");
     }
+  }
+  if (observer) {  // the last state, whatever the throttle
+    framed = false;
+    observeFrame();
   }
   (void)couplingWork;
   out.energyInput = input0 + waveGross;

@@ -85,7 +85,7 @@ class SeedRun {
   SeedRun(const Model& m, const Model& pourModel, const TiltRequest& req, std::uint64_t seed, std::size_t seedIndex,
           SeedProgress& progress, const Stop& cancel)
       : m_(m), pourModel_(pourModel), req_(req), p_(req.protocol), c_(req.criteria), seedIndex_(seedIndex), progress_(progress),
-        cancel_(cancel), ws_(makeWorkspace(pourModel)) {
+        cancel_(cancel), ws_(makeWorkspace(pourModel)), observer_(req.observer.get()) {
     out_.seed = seed;
   }
 
@@ -138,6 +138,10 @@ class SeedRun {
   double reposeAngle_ = 0;
   int framesWritten_ = 0;
   std::unique_ptr<PvdSeries> pvd_, pvdWalls_;
+  // the observer (null: none); frames at most every req_.frameInterval of wall time
+  TiltObserver* observer_ = nullptr;
+  bool framed_ = false;
+  std::chrono::steady_clock::time_point lastFrame_{};
 
   StepInputs inputs(double angle, double omega, bool gravityDrive) const {
     StepInputs in;
@@ -289,8 +293,34 @@ class SeedRun {
     }
     const double rel = n ? e / static_cast<double>(n) / keScale_ : 0.0;
     windowKeMax_ = std::max(windowKeMax_, rel);
+    if (observer_) observeFrame();
     checkCancel();
     return rel;
+  }
+
+  /// The particles to the observer, if frameInterval of wall time has passed since the last
+  /// frame (reads the state only: the run is the same with or without an observer).
+  void observeFrame() {
+    const auto now = std::chrono::steady_clock::now();
+    if (framed_ && std::chrono::duration<double>(now - lastFrame_).count() < req_.frameInterval) return;
+    framed_ = true;
+    lastFrame_ = now;
+    const Frame f(s_.container, pivot_);
+    const std::size_t n = s_.size();
+    TiltSnapshot snap;
+    snap.angle = angle_;
+    snap.x.reserve(n);
+    snap.y.reserve(n);
+    snap.r.reserve(n);
+    snap.ke.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2 q = f.toLocal(s_.x[k], s_.y[k]);
+      snap.x.push_back(static_cast<float>(q.x()));
+      snap.y.push_back(static_cast<float>(q.y()));
+      snap.r.push_back(static_cast<float>(s_.radius[k]));
+      snap.ke.push_back(static_cast<float>(keMax_[s_.id[k]]));
+    }
+    observer_->frame(seedIndex_, angle_, snap);
   }
 
   void sample(double hold, bool settled) {
@@ -346,6 +376,7 @@ class SeedRun {
     t.settled = settled;
     out_.curve.push_back(t);
     out_.profiles.push_back(prof);
+    if (observer_) observer_->sample(seedIndex_, t);
     ring_.emplace_back(out_.curve.size() - 1, std::move(snap));
     while (ring_.size() > ringSize_) ring_.pop_front();
     removedInWindow_ = 0.0;

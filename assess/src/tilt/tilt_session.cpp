@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <cstdio>
 #include <string>
@@ -34,6 +35,18 @@ class SeedProgress final : public ProgressSink {
   std::size_t index_, count_;
 };
 
+/// Forwards a one-seed run's observer calls with the seed's index in the whole request.
+class SeedIndexObserver final : public TiltObserver {
+ public:
+  SeedIndexObserver(std::shared_ptr<TiltObserver> outer, std::size_t index) : outer_(std::move(outer)), index_(index) {}
+  void sample(std::size_t, const TiltSample& s) override { outer_->sample(index_, s); }
+  void frame(std::size_t, double angle, const TiltSnapshot& f) override { outer_->frame(index_, angle, f); }
+
+ private:
+  std::shared_ptr<TiltObserver> outer_;
+  std::size_t index_;
+};
+
 std::string fmt(double x, const char* f) {
   char b[64];
   std::snprintf(b, sizeof b, f, x);
@@ -51,6 +64,7 @@ TiltResult runTiltBySeed(const TiltRequest& req, ProgressSink& progress, const C
     TiltRequest one = req;
     one.seeds = {req.seeds[k]};
     one.outDir.clear();
+    if (req.observer) one.observer = std::make_shared<SeedIndexObserver>(req.observer, k);
     SeedProgress sp(progress, k, req.seeds.size());
     TiltResult r;
     try {

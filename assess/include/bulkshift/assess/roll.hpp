@@ -124,6 +124,31 @@ struct GranularCargo {
   core::Vec2 comHull() const;
 };
 
+struct RollSample;
+
+/// The particles of the granular cargo at one instant, hull axes (origin at the keel on the
+/// centreline, y up; the hull heeled by phi about O), for live views.
+struct RollFrame {
+  double t = 0.0;                ///< s
+  double phi = 0.0;              ///< rad
+  std::vector<float> x, y, r;    ///< m, hull axes (empty for the frozen cargo)
+  std::vector<float> ke;         ///< kinetic energy relative to the hold / (m g d_mean), per particle
+  double motionSpeed = 0.0;      ///< the "in motion" speed / sqrt(g d_mean) (colour scale), 0 for frozen
+};
+
+/// Watches a roll run as it goes (front ends' live views). Optional and additive: the run's
+/// results are bit-identical with or without one. Called from the thread that runs the case
+/// (a sweep runs cases on several threads: one observer per case); the observer hands the
+/// data to its own thread itself (a GUI marshals to the GUI thread).
+struct RollObserver {
+  virtual ~RollObserver() = default;
+  /// Every recorded sample (the same values the series will hold), time t and angle phi.
+  virtual void sample(double /*time*/, double /*phi*/, const RollSample&) {}
+  /// The hull's heel and the cargo particles, at most every RollRunSettings::frameInterval s
+  /// of wall time (also for the frozen cargo, without particles).
+  virtual void frame(double /*phi*/, const RollFrame&) {}
+};
+
 /// Run settings.
 struct RollRunSettings {
   double duration = 50.0;        ///< s
@@ -133,6 +158,8 @@ struct RollRunSettings {
   double limitAngle = 0.0;       ///< rad (> 0): |phi| beyond it is capsize; 0: none
   bool stopAtCapsize = true;
   double sampleInterval = 0.01;  ///< s between recorded samples
+  std::shared_ptr<RollObserver> observer;  ///< null: none (no cost); not used by the critical-amplitude runs
+  double frameInterval = 1.0 / 30;         ///< s of wall time between observer frames (throttled in the runner)
 };
 
 /// One recorded instant.

@@ -14,6 +14,7 @@
 /// Units: SI and radians everywhere in this API; degrees only at the JSON/CLI edge.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -166,6 +167,28 @@ struct TiltOutputSpec {
   int vtkFrames = 0;       ///< VTK frames per seed, evenly over the tilt (0: none)
 };
 
+/// A snapshot of the particles (box frame) for the pictures.
+struct TiltSnapshot {
+  double angle = 0.0;                 ///< rad
+  std::vector<float> x, y, r;         ///< m, box frame
+  std::vector<float> ke;              ///< largest KE in the window / (m g d_mean), per particle
+};
+
+/// Watches a run as it goes (front ends' live views). Optional and additive: the run's
+/// results are bit-identical with or without an observer. Seeds may run side by side on
+/// several threads, so calls for different seeds can come at the same time from different
+/// threads (calls for one seed come from one thread, in order); seedIndex is the seed's
+/// index in TiltRequest::seeds. The observer must not block for long and must hand the data
+/// to its own thread itself (a GUI marshals to the GUI thread).
+struct TiltObserver {
+  virtual ~TiltObserver() = default;
+  /// Every sample of the curve, as it is appended (the same values the result will hold).
+  virtual void sample(std::size_t /*seedIndex*/, const TiltSample&) {}
+  /// The particles now (box frame; ke: the largest KE since the last sample), at most every
+  /// TiltRequest::frameInterval seconds of wall time per seed.
+  virtual void frame(std::size_t /*seedIndex*/, double /*angle*/, const TiltSnapshot&) {}
+};
+
 struct TiltRequest {
   CaseSpec base;                      ///< world and fill (fill.seed is replaced per seed)
   TiltProtocol protocol;
@@ -173,13 +196,8 @@ struct TiltRequest {
   std::vector<std::uint64_t> seeds{1, 2, 3};
   TiltOutputSpec output;
   std::string outDir;                 ///< "" : write nothing; else result.json, CSV, SVG, ...
-};
-
-/// A snapshot of the particles (box frame) for the pictures.
-struct TiltSnapshot {
-  double angle = 0.0;                 ///< rad
-  std::vector<float> x, y, r;         ///< m, box frame
-  std::vector<float> ke;              ///< largest KE in the window / (m g d_mean), per particle
+  std::shared_ptr<TiltObserver> observer;  ///< null: none (no cost)
+  double frameInterval = 1.0 / 30;    ///< s of wall time between observer frames (per seed; throttled in the runner)
 };
 
 struct TiltSeedResult {
