@@ -15,6 +15,8 @@ option(BULKSHIFT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(BULKSHIFT_WERROR "Treat warnings as errors (CI)" OFF)
 option(BULKSHIFT_TESTS "Build the tests" ON)
 option(BULKSHIFT_BENCH "Build the Google Benchmark programs" ON)
+# PDF reports through Qt (gui/pdf, bulkshift_pdf): also `bulkshift assess --format pdf`.
+option(BULKSHIFT_PDF "Build the Qt PDF report renderer (gui/pdf) and link it into the CLI" ${BULKSHIFT_GUI})
 option(BULKSHIFT_NATIVE "Tune for the build machine (-march=native); off for portable binaries" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -42,6 +44,9 @@ endif()
 add_subdirectory(core)
 add_subdirectory(rules)
 add_subdirectory(assess)
+if(BULKSHIFT_PDF OR BULKSHIFT_GUI)
+  add_subdirectory(gui/pdf)  # bulkshift-gui always renders PDF through it
+endif()
 add_subdirectory(cli)
 if(BULKSHIFT_GUI)
   add_subdirectory(gui)

@@ -2,3 +2,8 @@
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(bulkshift ${CLI_SOURCES})
 target_link_libraries(bulkshift PRIVATE bulkshift_assess Boost::program_options bulkshift_flags)
+if(BULKSHIFT_PDF)
+  # `bulkshift assess --format pdf` (gui/pdf); without it the CLI says PDF is not in this build.
+  target_link_libraries(bulkshift PRIVATE bulkshift_pdf)
+  target_compile_definitions(bulkshift PRIVATE BULKSHIFT_HAVE_PDF=1)
+endif()

@@ -2,9 +2,11 @@
 // catalogue and write the report. With no condition it assesses the shipped default
 // example. Exit 0 when the assessment has no FAIL (PASS, PASS WITH WARNINGS or INCOMPLETE),
 // 3 when it finished with a FAIL, 2 bad input or usage (also --format pdf in a build without
-// Qt), 1 a failed run, 130 cancelled.
+// Qt), 1 a failed run, 130 cancelled. --format pdf writes report.pdf through gui/pdf
+// (bulkshift_pdf) when the build has it (BULKSHIFT_PDF).
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -13,6 +15,9 @@
 #include "bulkshift/assess/assessment.hpp"
 #include "bulkshift/assess/condition.hpp"
 #include "bulkshift/rules/catalogue.hpp"
+#ifdef BULKSHIFT_HAVE_PDF
+#include "bulkshift/pdf/report_pdf.hpp"
+#endif
 #include "cli_util.hpp"
 #include "commands.hpp"
 #include "signals.hpp"
@@ -85,10 +90,17 @@ int runAssess(const po::variables_map& vm) {
     }
     if (req.formats.empty()) throw UsageError("--format: expected at least one of html, json, pdf");
   }
-  for (const auto f : req.formats)
-    if (f == assess::ReportFormat::Pdf)
-      throw UsageError("--format pdf: PDF is not available in this build (it is rendered through Qt, in the desktop "
-                       "application's build); use --format html,json");
+  // PDF is rendered here, through Qt (gui/pdf), from the report the service returns; the
+  // service itself writes HTML and JSON only.
+  bool wantPdf = false;
+  for (const auto f : req.formats) wantPdf = wantPdf || f == assess::ReportFormat::Pdf;
+#ifdef BULKSHIFT_HAVE_PDF
+  std::erase(req.formats, assess::ReportFormat::Pdf);
+#else
+  if (wantPdf)
+    throw UsageError("--format pdf: PDF is not available in this build (it is rendered through Qt: configure with "
+                     "-DBULKSHIFT_PDF=ON or -DBULKSHIFT_GUI=ON); use --format html,json");
+#endif
   if (vm.count("threads")) req.threads = checkInteger("threads", vm["threads"].as<int>(), 1);
   req.toolVersion = BULKSHIFT_VERSION;
   req.condition = assess::loadCondition(path, sets);
@@ -113,6 +125,18 @@ int runAssess(const po::variables_map& vm) {
     }
     progress.finish();
   }
+#ifdef BULKSHIFT_HAVE_PDF
+  if (wantPdf) {
+    const std::string pdf = (fs::path(req.outDir) / "report.pdf").string();
+    fs::create_directories(req.outDir);
+    const std::string err = pdf::writeReportPdf(r.report, pdf, std::string("bulkshift ") + BULKSHIFT_VERSION);
+    if (!err.empty()) {
+      std::fprintf(stderr, "bulkshift: %s\n", err.c_str());
+      return kExitRunFailed;
+    }
+    r.written.push_back(pdf);
+  }
+#endif
   const auto& rep = r.report;
   const auto& d = r.details;
   std::printf("assess: %s (%s), simulate %s\n", rep.header.condition.c_str(), path.c_str(), assess::toString(req.simulate));

@@ -163,9 +163,16 @@ TEST(ExeAssess, MalformedConditionNamesFileAndPointer) {
 
 TEST(ExeAssess, UsageErrorsExitTwo) {
   Sandbox s;
+#ifdef BULKSHIFT_HAVE_PDF
+  // This build renders PDF (gui/pdf): report.pdf is written (exe_report_pdf_test checks it).
+  Outcome r = s.run({"assess", kDefault, "--format", "pdf", "--out", "o"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(s.dir() / "o" / "report.pdf"));
+#else
   Outcome r = s.run({"assess", kDefault, "--format", "pdf", "--out", "o"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("PDF is not available in this build"), std::string::npos) << r.err;
+#endif
   r = s.run({"assess", kDefault, "--format", "docx"});
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--format: expected a comma-separated list of html, json, pdf, got \"docx\""), std::string::npos) << r.err;

@@ -29,3 +29,13 @@ foreach(f ${CLI_EXE_TESTS})
   add_test(NAME cli_${n} COMMAND cli_${n})
   set_tests_properties(cli_${n} PROPERTIES LABELS unit)
 endforeach()
+
+# With the Qt PDF renderer (BULKSHIFT_PDF) `bulkshift assess --format pdf` writes report.pdf;
+# without it the CLI refuses it. The tests check whichever this build is.
+if(BULKSHIFT_PDF)
+  foreach(t cli_exe_assess_test cli_exe_report_pdf_test)
+    if(TARGET ${t})
+      target_compile_definitions(${t} PRIVATE BULKSHIFT_HAVE_PDF=1)
+    endif()
+  endforeach()
+endif()
