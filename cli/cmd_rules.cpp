@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "bulkshift/core/diagnostics.hpp"
 #include "bulkshift/rules/catalogue.hpp"
 #include "bulkshift/rules/service.hpp"
 #include "cli_util.hpp"
@@ -27,7 +28,19 @@ int runRules(const po::variables_map& vm) {
   const std::filesystem::path root =
       vm.count("catalogue") ? std::filesystem::path(vm["catalogue"].as<std::string>()) : rules::Catalogue::defaultRoot();
   if (root.empty()) throw UsageError("no rule catalogue found: set BULKSHIFT_CATALOGUE or give --catalogue DIR");
-  const rules::Catalogue cat = rules::Catalogue::load(root);
+  // A catalogue that does not load is bad input (exit 2): one line per problem, its file
+  // under the catalogue folder.
+  const rules::Catalogue cat = [&] {
+    try {
+      return rules::Catalogue::load(root);
+    } catch (const rules::CatalogueError& e) {
+      core::Diagnostics d;
+      for (const auto& p : e.problems().items)
+        d.error(p.file.empty() ? root.string() : (root / p.file).string(),
+                (p.pointer.empty() ? std::string("/") : p.pointer) + ": " + p.reason);
+      throw core::InputError(std::move(d));
+    }
+  }();
   if (action == "list") {
     std::fputs(rules::formatRuleList(cat).c_str(), stdout);
     std::printf("%zu rules in %zu rule sets, catalogue %s\n", rules::listRules(cat).size(), cat.rulesets().size(),

@@ -381,6 +381,38 @@ using detail::ObjectReader;
 using detail::Range;
 using detail::Reporter;
 
+// ---- nesting depth, checked before parsing --------------------------------------------
+// nlohmann's parser is iterative, but copying, comparing, dumping and (for some versions)
+// destroying a json value recurse once per level: 100000 '[' overflow the stack. No
+// bulkshift file nests deeper than a handful of levels, so a document nested deeper than
+// kMaxJsonDepth is refused before it is parsed.
+constexpr std::size_t kMaxJsonDepth = 256;
+
+/// The byte offset of the first '[' or '{' nested deeper than kMaxJsonDepth (strings
+/// skipped), or npos.
+std::size_t tooDeepAt(std::string_view text) {
+  std::size_t depth = 0;
+  bool inString = false;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char ch = text[k];
+    if (inString) {
+      if (ch == '\\') ++k;
+      else if (ch == '"') inString = false;
+    } else if (ch == '"') {
+      inString = true;
+    } else if (ch == '[' || ch == '{') {
+      if (++depth > kMaxJsonDepth) return k;
+    } else if ((ch == ']' || ch == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::string_view::npos;
+}
+
+std::string tooDeepMessage() {
+  return "nested deeper than " + std::to_string(kMaxJsonDepth) + " arrays or objects";
+}
+
 /// Reads and parses a JSON file; on failure records "<file>: cannot open: ..." or
 /// "<file>: invalid JSON at line L, column C: ..." and returns nullopt. Duplicate keys are
 /// errors too (the parsed document is still returned so that further problems show).
@@ -404,6 +436,14 @@ std::optional<json> readJsonFile(const std::string& display, const std::string& 
   std::fclose(f);
   if (readError) {
     diag.error(display, std::string("cannot open: ") + std::strerror(err));
+    return std::nullopt;
+  }
+  if (const std::size_t at = tooDeepAt(text); at != std::string_view::npos) {
+    const long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    const auto lineStart = text.rfind('\n', at);
+    const long column = static_cast<long>(lineStart == std::string::npos ? at + 1 : at - lineStart);
+    diag.error(display, "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " +
+                            tooDeepMessage());
     return std::nullopt;
   }
   json doc;
@@ -971,6 +1011,10 @@ void applySets(nlohmann::json& doc, const std::vector<std::string>& sets, const 
       rep.error("--set", "expected a JSON pointer such as /material/friction before the =, got " + json(ptrText).dump());
       continue;
     }
+    if (tooDeepAt(valueText) != std::string_view::npos) {
+      rep.error(ptrText, "cannot --set: the value is " + tooDeepMessage());
+      continue;
+    }
     json value = json::parse(valueText, nullptr, false);
     if (value.is_discarded()) value = valueText;
 
@@ -1043,6 +1087,91 @@ CaseSpec parseCase(const nlohmann::json& doc, const std::string& file, const std
   readSolver(rep, top.get("solver"), c.world.solver);
   readFill(rep, top.get("fill"), c.packing, heightLimit);
   readOutput(rep, top.get("output"), c.output);
+
+  // ---- checks across sections, so that a case that cannot run is refused up front ----
+  // Particles that do not fit the container (the pour would only time out).
+  if (top.has("container") && !diag.hasErrors()) {
+    double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+    auto add = [&](const std::vector<core::Vec2>& pts) {
+      for (const auto& p : pts) {
+        x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+        y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+      }
+    };
+    if (!c.world.container.interior.empty()) add(c.world.container.interior);
+    else
+      for (const auto& pl : c.world.container.walls) add(pl.points);
+    const double dMax = c.world.particles.size.largest();
+    if (x1 > x0 && y1 > y0 && !(dMax < std::min(x1 - x0, y1 - y0)))
+      rep.error("/particles/size", "expected particles smaller than the container (" + detail::formatNumber(x1 - x0) +
+                                       " m x " + detail::formatNumber(y1 - y0) + " m), got a largest diameter of " +
+                                       detail::formatNumber(dMax) + " m");
+  }
+  // With the model compiled: a user time step above half the contact time cannot resolve
+  // a contact (the explicit integration is unstable; above t_c/20 it is only warned about,
+  // at compile time), and the pour's particle count (the estimate of core::pourAndSettle,
+  // repeated here so that an impossible fill is refused before anything is written).
+  if (!diag.hasErrors()) {
+    std::shared_ptr<const core::Model> model;
+    try {
+      model = core::compile(c.world);
+    } catch (const core::InputError&) {
+      // Reported again, with its context, where the run compiles the model.
+    }
+    if (model && c.world.solver.timeStep > 0.0) {
+      const double limit = 0.5 * model->timeStep.contactTime;
+      if (c.world.solver.timeStep > limit)
+        rep.expected("/solver/time_step_s",
+                     "a time step <= the stability limit t_c/2 = " + detail::formatNumber(limit) +
+                         " s (t_c: the contact time; 0 chooses the step automatically)",
+                     &doc.at("solver").at("time_step_s"));
+    }
+    if (model) {
+      const auto& ps = c.world.particles;
+      const double rho = model->densityOf(ps.material);
+      const double meanArea = core::kPi / 4.0 * ps.size.meanPower(2);
+      const double massMean = ps.inertia == core::Inertia::Sphere ? core::kPi / 6.0 * ps.size.meanPower(3) * rho
+                                                                  : rho * model->discThickness * meanArea;
+      double target = 0.0;
+      std::string key;
+      if (c.packing.fillHeight > 0.0) {
+        std::vector<core::Vec2> poly = c.world.container.interior;
+        if (poly.size() < 3) {
+          double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+          for (const auto& sg : model->segments)
+            for (const core::Vec2& p : {sg.a, sg.b}) {
+              x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+              y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+            }
+          poly = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+        }
+        double yMin = 1e300;
+        for (const auto& p : poly) yMin = std::min(yMin, p.y());
+        const double level = yMin + c.packing.fillHeight;
+        std::vector<core::Vec2> below;  // Sutherland-Hodgman against y <= level
+        for (std::size_t k = 0; k < poly.size(); ++k) {
+          const core::Vec2& a = poly[k];
+          const core::Vec2& b = poly[(k + 1) % poly.size()];
+          if (a.y() <= level) below.push_back(a);
+          if ((a.y() <= level) != (b.y() <= level)) below.push_back(a + (level - a.y()) / (b.y() - a.y()) * (b - a));
+        }
+        const double area = below.size() >= 3 ? std::abs(core::polygonArea(below)) : 0.0;
+        target = std::ceil(area * 0.82 * 1.12 / meanArea);
+        key = "height_m";
+      } else if (c.packing.fillMass > 0.0) {
+        target = std::round(c.packing.fillMass / massMean);
+        key = "mass_kg";
+      }
+      const std::string ptr = "/fill/" + key;
+      const json* given = key.empty() ? nullptr : &doc.at("fill").at(key);
+      if (!key.empty() && !(target >= 1.0))
+        rep.expected(ptr, "a fill of at least one particle (the mean particle is " + detail::formatNumber(massMean) +
+                              " kg, " + detail::formatNumber(ps.size.meanPower(1)) + " m)", given);
+      else if (!key.empty() && target > 5e7)
+        rep.error(ptr, "the fill needs " + detail::formatNumber(target) +
+                           " particles, more than the 5e7 this build allows (got " + detail::describeValue(given) + ")");
+    }
+  }
 
   if (diag.hasErrors()) throw core::InputError(std::move(diag));
   return c;

@@ -95,7 +95,7 @@ struct Reader {
 inline json parseJson(const std::string& text, const std::string& file, Problems& problems) {
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number such as 1e999
     problems.add(file, "", std::string("not valid JSON: ") + e.what());
     return json::value_t::discarded;
   }

@@ -177,6 +177,25 @@ Vessel parseVessel(const json& doc, const std::string& file) {
               good = readPolygon(r, "points_m", h.polygon, true) && good;
               good = r.number("length_m", h.length, Range::gt(0.0), true) && good;
               r.string("_source", ignored, false, false);
+              // The hold must lie within the hull's breadth and above its keel (it may rise
+              // above the deck: hatch coamings); one outside the hull would carry its cargo
+              // outside the ship.
+              if (good && hullOk && !v.hull.polygon.empty()) {
+                double x0 = 1e300, x1 = -1e300, y0 = 1e300;
+                for (const auto& p : v.hull.polygon) x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y());
+                const double tol = 1e-9 * (x1 - x0);
+                for (std::size_t k = 0; good && k < h.polygon.size(); ++k) {
+                  const Vec2& p = h.polygon[k];
+                  if (p.x() < x0 - tol || p.x() > x1 + tol || p.y() < y0 - tol) {
+                    rep.expected(r.pointer("points_m") + "/" + std::to_string(k),
+                                 "a hold inside the hull's breadth [" + detail::formatNumber(x0) + ", " +
+                                     detail::formatNumber(x1) + "] m and above its keel (y >= " + detail::formatNumber(y0) +
+                                     " m)",
+                                 &r.get("points_m")->at(k));
+                    good = false;
+                  }
+                }
+              }
               if (good && !holdNames.insert(h.name).second) {
                 rep.expected(r.pointer("name"), "a hold name not used before", r.get("name"));
                 good = false;
