@@ -7,7 +7,7 @@ set(CMAKE_AUTOMOC ON)
 file(GLOB GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/*.hpp)
 add_library(bulkshift_gui STATIC ${GUI_SOURCES})
 target_include_directories(bulkshift_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(bulkshift_gui PUBLIC bulkshift_assess Qt6::Widgets Qt6::Svg Qt6::Concurrent PRIVATE bulkshift_flags)
+target_link_libraries(bulkshift_gui PUBLIC bulkshift_assess bulkshift_pdf Qt6::Widgets Qt6::Svg Qt6::Concurrent PRIVATE bulkshift_flags)
 target_compile_definitions(bulkshift_gui PRIVATE BULKSHIFT_VERSION="${PROJECT_VERSION}"
                                                  BULKSHIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

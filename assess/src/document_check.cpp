@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "bulkshift/assess/case_io.hpp"
+#include "bulkshift/assess/condition.hpp"
 #include "bulkshift/assess/hull.hpp"
 #include "bulkshift/assess/roll.hpp"
 #include "bulkshift/assess/tilt.hpp"
@@ -17,6 +18,7 @@ const char* toString(DocumentKind k) {
     case DocumentKind::Tilt: return "tilt";
     case DocumentKind::Roll: return "roll";
     case DocumentKind::Vessel: return "vessel";
+    case DocumentKind::Condition: return "condition";
     case DocumentKind::Unknown: break;
   }
   return "unknown";
@@ -27,6 +29,7 @@ DocumentKind documentKind(const nlohmann::json& doc) {
   const auto s = doc.find("schema");
   const std::string schema = s != doc.end() && s->is_string() ? s->get<std::string>() : std::string();
   if (schema == "bulkshift.roll/1") return DocumentKind::Roll;
+  if (schema == "bulkshift.condition/1") return DocumentKind::Condition;
   if (schema == "bulkshift.case/1") return doc.contains("tilt") ? DocumentKind::Tilt : DocumentKind::Pour;
   if (schema.empty()) {
     if (doc.contains("hull") && doc.contains("length_m")) return DocumentKind::Vessel;
@@ -53,9 +56,11 @@ core::Diagnostics checkDocument(const nlohmann::json& doc, const std::string& fi
       }
       case DocumentKind::Roll: (void)parseRollCase(doc, file, baseDir); break;
       case DocumentKind::Vessel: (void)parseVessel(doc, file); break;
+      case DocumentKind::Condition: (void)parseCondition(doc, file, baseDir); break;
       case DocumentKind::Unknown:
-        out.error(file, "not a bulkshift case, roll case or vessel file (expected \"schema\": \"bulkshift.case/1\" or "
-                        "\"bulkshift.roll/1\", or a vessel with \"hull\" and \"length_m\")");
+        out.error(file, "not a bulkshift case, roll case, loading condition or vessel file (expected \"schema\": "
+                        "\"bulkshift.case/1\", \"bulkshift.roll/1\" or \"bulkshift.condition/1\", or a vessel with \"hull\" "
+                        "and \"length_m\")");
         break;
     }
   } catch (const core::InputError& e) {

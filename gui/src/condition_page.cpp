@@ -43,16 +43,21 @@ QString groupTitle(const std::string& key, assess::DocumentKind kind) {
       {"hull", "Ship: hull section"},
       {"holds", "Holds"},
       {"downflooding_points", "Ship: downflooding points"},
+      {"ship", "Ship"},
+      {"loading", "Loading: masses and tanks"},
+      {"voyage", "Voyage / sea state"},
+      {"simulations", "Simulations"},
   };
   if (auto it = titles.find(key); it != titles.end()) return QObject::tr(it->second);
-  if (key.empty()) return kind == assess::DocumentKind::Vessel ? QObject::tr("Ship") : kind == assess::DocumentKind::Roll
-                                                                                           ? QObject::tr("Ship, hold and case")
-                                                                                           : QObject::tr("General");
+  if (key.empty()) return kind == assess::DocumentKind::Vessel      ? QObject::tr("Ship")
+                          : kind == assess::DocumentKind::Roll      ? QObject::tr("Ship, hold and case")
+                          : kind == assess::DocumentKind::Condition ? QObject::tr("Loading condition")
+                                                                    : QObject::tr("General");
   return QString::fromStdString(key);
 }
 
 int groupOrder(const std::string& key) {
-  static const std::vector<std::string> order{"",          "hull",     "holds", "downflooding_points", "container", "cargo",
+  static const std::vector<std::string> order{"",          "ship",     "loading", "hull",     "holds", "downflooding_points", "container", "cargo", "voyage", "simulations",
                                               "particles", "fill",     "material", "wall_material", "contact", "wave",
                                               "roll",      "margins",  "tilt",  "solver", "output"};
   for (std::size_t k = 0; k < order.size(); ++k)

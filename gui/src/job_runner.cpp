@@ -8,6 +8,7 @@
 #include "bulkshift/assess/tilt_session.hpp"
 #include "bulkshift/core/diagnostics.hpp"
 #include "bulkshift/core/vec.hpp"
+#include "bulkshift/rules/problems.hpp"
 
 namespace bulkshift::gui {
 
@@ -62,6 +63,94 @@ QFuture<RollOutcome> startRoll(assess::RollRequest req, assess::CancelToken toke
       promise.addResult(std::move(o));
     } catch (const assess::Cancelled&) {
       RollOutcome o;
+      o.cancelled = true;
+      o.final = true;
+      promise.addResult(std::move(o));
+    } catch (const core::InputError& e) {
+      fail(promise, QString::fromStdString(e.diagnostics().str()));
+    } catch (const std::exception& e) {
+      fail(promise, QStringLiteral("the run failed: ") + QString::fromStdString(e.what()));
+    }
+  });
+}
+
+TiltLive::TiltLive(QObject* context, SampleFn onSample, FrameFn onFrame)
+    : m_context(context), m_onSample(std::move(onSample)), m_onFrame(std::move(onFrame)) {}
+
+void TiltLive::sample(std::size_t seedIndex, const assess::TiltSample& s) {
+  QMetaObject::invokeMethod(m_context, [f = m_onSample, seedIndex, s] { f(seedIndex, s); }, Qt::QueuedConnection);
+}
+
+void TiltLive::frame(std::size_t seedIndex, double, const assess::TiltSnapshot& snap) {
+  if (m_pending->load() >= 2) return;  // the GUI has not drawn the last ones yet
+  ++*m_pending;
+  auto shared = std::make_shared<const assess::TiltSnapshot>(snap);
+  QMetaObject::invokeMethod(
+      m_context,
+      [f = m_onFrame, pending = m_pending, seedIndex, shared] {
+        --*pending;
+        f(seedIndex, shared);
+      },
+      Qt::QueuedConnection);
+}
+
+RollLive::RollLive(QObject* context, SampleFn onSample, FrameFn onFrame)
+    : m_context(context), m_onSample(std::move(onSample)), m_onFrame(std::move(onFrame)) {}
+
+void RollLive::sample(double t, double phi, const assess::RollSample& s) {
+  QMetaObject::invokeMethod(m_context, [f = m_onSample, t, phi, com = s.cargoCom] { f(t, phi, com); }, Qt::QueuedConnection);
+}
+
+void RollLive::frame(double, const assess::RollFrame& fr) {
+  if (m_pending->load() >= 2) return;
+  ++*m_pending;
+  auto shared = std::make_shared<const assess::RollFrame>(fr);
+  QMetaObject::invokeMethod(
+      m_context,
+      [f = m_onFrame, pending = m_pending, shared] {
+        --*pending;
+        f(shared);
+      },
+      Qt::QueuedConnection);
+}
+
+QFuture<AssessOutcome> startAssessment(assess::AssessmentRequest req, assess::CancelToken token) {
+  return QtConcurrent::run([req = std::move(req), token](QPromise<AssessOutcome>& promise) {
+    promise.setProgressRange(0, 1000);
+    PromiseProgress<AssessOutcome> progress(promise, token);
+    try {
+      AssessOutcome o;
+      o.value = assess::runAssessment(req, progress, token);
+      o.hasValue = true;
+      o.final = true;
+      promise.addResult(std::move(o));
+    } catch (const assess::Cancelled&) {
+      AssessOutcome o;
+      o.cancelled = true;
+      o.final = true;
+      promise.addResult(std::move(o));
+    } catch (const core::InputError& e) {
+      fail(promise, QString::fromStdString(e.diagnostics().str()));
+    } catch (const rules::CatalogueError& e) {
+      fail(promise, QString::fromStdString(e.what()));  // the rule files' own lines, as the CLI prints them
+    } catch (const std::exception& e) {
+      fail(promise, QStringLiteral("the assessment failed: ") + QString::fromStdString(e.what()));
+    }
+  });
+}
+
+QFuture<SweepOutcome> startSweep(assess::SweepRequest req, assess::CancelToken token) {
+  return QtConcurrent::run([req = std::move(req), token](QPromise<SweepOutcome>& promise) {
+    promise.setProgressRange(0, 1000);
+    PromiseProgress<SweepOutcome> progress(promise, token);
+    try {
+      SweepOutcome o;
+      o.value = assess::runSweep(req, progress, token);
+      o.hasValue = true;
+      o.final = true;
+      promise.addResult(std::move(o));
+    } catch (const assess::Cancelled&) {
+      SweepOutcome o;
       o.cancelled = true;
       o.final = true;
       promise.addResult(std::move(o));

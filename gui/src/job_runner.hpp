@@ -8,9 +8,13 @@
 #include <QString>
 
 #include <algorithm>
+#include <atomic>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string_view>
 
+#include "bulkshift/assess/assessment.hpp"
 #include "bulkshift/assess/progress.hpp"
 #include "bulkshift/assess/roll.hpp"
 #include "bulkshift/assess/tilt.hpp"
@@ -54,6 +58,42 @@ class PromiseProgress final : public assess::ProgressSink {
   QStringList m_warnings;
 };
 
+/// The observers of the live views (assess::TiltObserver / RollObserver), called on the
+/// worker threads (tilt seeds may run side by side), marshalled to `context`'s (the GUI)
+/// thread by queued calls. The services throttle frames (frameInterval, 30 Hz); here a frame
+/// is also dropped while two are still waiting to be drawn, so a slow display never queues
+/// up work. Samples are never dropped. The context must outlive the run (the pages cancel
+/// and wait for their run before they go).
+class TiltLive final : public assess::TiltObserver {
+ public:
+  using SampleFn = std::function<void(std::size_t seedIndex, const assess::TiltSample&)>;
+  using FrameFn = std::function<void(std::size_t seedIndex, std::shared_ptr<const assess::TiltSnapshot>)>;
+  TiltLive(QObject* context, SampleFn onSample, FrameFn onFrame);
+  void sample(std::size_t seedIndex, const assess::TiltSample& s) override;
+  void frame(std::size_t seedIndex, double angle, const assess::TiltSnapshot& f) override;
+
+ private:
+  QObject* m_context;
+  SampleFn m_onSample;
+  FrameFn m_onFrame;
+  std::shared_ptr<std::atomic<int>> m_pending = std::make_shared<std::atomic<int>>(0);
+};
+
+class RollLive final : public assess::RollObserver {
+ public:
+  using SampleFn = std::function<void(double t, double phi, core::Vec2 cargoCom)>;
+  using FrameFn = std::function<void(std::shared_ptr<const assess::RollFrame>)>;
+  RollLive(QObject* context, SampleFn onSample, FrameFn onFrame);
+  void sample(double t, double phi, const assess::RollSample& s) override;
+  void frame(double phi, const assess::RollFrame& f) override;
+
+ private:
+  QObject* m_context;
+  SampleFn m_onSample;
+  FrameFn m_onFrame;
+  std::shared_ptr<std::atomic<int>> m_pending = std::make_shared<std::atomic<int>>(0);
+};
+
 using TiltOutcome = JobOutcome<assess::TiltResult>;
 using RollOutcome = JobOutcome<assess::RollResult>;
 
@@ -62,6 +102,15 @@ using RollOutcome = JobOutcome<assess::RollResult>;
 QFuture<TiltOutcome> startTilt(assess::TiltRequest req, assess::CancelToken token);
 /// runRoll in the global thread pool: one final outcome.
 QFuture<RollOutcome> startRoll(assess::RollRequest req, assess::CancelToken token);
+
+using AssessOutcome = JobOutcome<assess::AssessmentResult>;
+/// runAssessment in the global thread pool: one final outcome.
+QFuture<AssessOutcome> startAssessment(assess::AssessmentRequest req, assess::CancelToken token);
+
+using SweepOutcome = JobOutcome<assess::SweepResult>;
+/// runSweep in the global thread pool: one final outcome (cancelled: the finished cases stay
+/// in the sweep folder and a rerun resumes them).
+QFuture<SweepOutcome> startSweep(assess::SweepRequest req, assess::CancelToken token);
 
 /// The tilt angle (rad) in a stage label "seed k/n step 12.5 deg" / "... tilt 12.5 deg".
 std::optional<double> stageAngle(const QString& stage);

@@ -49,13 +49,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_project(new Pro
   m_condition = new ConditionPage(*m_project, m_stack);
   m_tilt = new TiltPage(*m_project, m_stack);
   m_roll = new RollPage(*m_project, m_stack);
-  m_sweep = new SweepPage(m_stack);
+  m_sweep = new SweepPage(*m_project, m_stack);
   m_report = new ReportPage(*m_project, m_stack);
   const QStringList tips{tr("Ship, holds, cargo, material and voyage: the input document's fields with units and checks"),
                          tr("The virtual IMSBC tilting-box test: run, watch, angles per seed"),
                          tr("Coupled roll in regular beam seas, frozen and granular cargo"),
-                         tr("Sweeps over wave frequency and amplitude (not available yet)"),
-                         tr("Report preview and export (HTML, PDF, JSON)")};
+                         tr("Sweeps over wave frequency and amplitude: response curves and A_crit(w)"),
+                         tr("Assessment of a loading condition, report preview and export (HTML, PDF, JSON)")};
   for (int p = 0; p < PageCount; ++p) {
     auto* item = new QListWidgetItem(pageName(static_cast<Page>(p)), m_nav);
     item->setToolTip(tips[p] + tr(" (Ctrl+%1)").arg(p + 1));
@@ -111,6 +111,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_project(new Pro
     QString e;
     if (!m_roll->run(assess::CargoMode::Granular, {}, &e)) showError(e);
   });
+  add(runMenu, tr("&Sweep"), QKeySequence(tr("Ctrl+Shift+W")), tr("Run the sweep of the roll case (Sweep page fields)"), [this] {
+    showPage(Sweep);
+    QString e;
+    if (!m_sweep->run(&e)) showError(e);
+  });
+  add(runMenu, tr("&Assess condition"), QKeySequence(tr("Ctrl+Shift+A")), tr("Assess the loading condition and preview its report"), [this] {
+    showPage(Report);
+    QString e;
+    if (!m_report->runAssessment(&e)) showError(e);
+  });
   add(runMenu, tr("&Cancel"), QKeySequence(Qt::Key_Escape), tr("Cancel the running job"), [this] { cancelRuns(); });
   auto* view = menuBar()->addMenu(tr("&View"));
   for (int p = 0; p < PageCount; ++p)
@@ -125,6 +135,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_project(new Pro
   });
   connect(m_roll, &RollPage::runFinished, this, [this](bool cancelled, const QString& err) {
     statusBar()->showMessage(!err.isEmpty() ? tr("Roll run failed") : cancelled ? tr("Roll run cancelled") : tr("Roll run done"), 5000);
+  });
+  connect(m_sweep, &SweepPage::runFinished, this, [this](bool cancelled, const QString& err) {
+    statusBar()->showMessage(!err.isEmpty() ? tr("Sweep failed") : cancelled ? tr("Sweep cancelled") : tr("Sweep done"), 5000);
+  });
+  connect(m_report, &ReportPage::runFinished, this, [this](bool cancelled, const QString& err) {
+    statusBar()->showMessage(!err.isEmpty() ? tr("Assessment failed") : cancelled ? tr("Assessment cancelled") : tr("Assessment done"), 5000);
   });
 
   QSettings s;
@@ -163,13 +179,13 @@ bool MainWindow::maybeSave() {
 }
 
 void MainWindow::newProject() {
-  if (m_tilt->isRunning() || m_roll->isRunning()) return showError(tr("A run is in progress: cancel it first (Esc)."));
+  if (anyRunning()) return showError(tr("A run is in progress: cancel it first (Esc)."));
   if (!maybeSave()) return;
   m_project->reset();
 }
 
 bool MainWindow::openFile(const QString& path, QString* error) {
-  if (m_tilt->isRunning() || m_roll->isRunning()) {
+  if (anyRunning()) {
     if (error) *error = tr("A run is in progress: cancel it first (Esc).");
     return false;
   }
@@ -233,6 +249,12 @@ void MainWindow::exportReport(const QString& format) {
 void MainWindow::cancelRuns() {
   m_tilt->cancel();
   m_roll->cancel();
+  m_sweep->cancel();
+  m_report->cancel();
+}
+
+bool MainWindow::anyRunning() const {
+  return m_tilt->isRunning() || m_roll->isRunning() || m_sweep->isRunning() || m_report->isRunning();
 }
 
 void MainWindow::about() {

@@ -40,6 +40,9 @@ class MainWindow final : public QMainWindow {
   TiltPage* tiltPage() const { return m_tilt; }
   RollPage* rollPage() const { return m_roll; }
   ReportPage* reportPage() const { return m_report; }
+  SweepPage* sweepPage() const { return m_sweep; }
+  /// A run in progress on any page (tilt, roll, sweep, assessment).
+  bool anyRunning() const;
   QStringList recentFiles() const;
   /// Asked before unsaved changes are dropped (default: a message box); tests replace it.
   void setUnsavedPrompt(std::function<QMessageBox::StandardButton()> prompt) { m_prompt = std::move(prompt); }

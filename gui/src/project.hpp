@@ -1,6 +1,6 @@
 #pragma once
-// A project: one input document (a tilt or pour case, a roll case or a vessel file; later a
-// loading condition) with the results computed from it. Saved as one JSON file
+// A project: one input document (a tilt or pour case, a roll case, a loading condition or a
+// vessel file) with the results computed from it. Saved as one JSON file
 // (schema bulkshift.gui-project/1, docs/gui.md); plain input files open as unsaved projects.
 #include <QObject>
 #include <QString>

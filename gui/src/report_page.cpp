@@ -1,26 +1,25 @@
 #include "report_page.hpp"
 
+#include <QComboBox>
 #include <QDateTime>
-#include <QFile>
 #include <QHBoxLayout>
-#include <QImage>
 #include <QLabel>
-#include <QPainter>
-#include <QPdfWriter>
+#include <QProgressBar>
 #include <QPushButton>
-#include <QRegularExpression>
 #include <QSaveFile>
-#include <QSvgRenderer>
 #include <QTextBrowser>
 #include <QTextDocument>
-#include <QUrl>
 #include <QVBoxLayout>
 
 #include <algorithm>
 #include <exception>
 
+#include "bulkshift/assess/condition.hpp"
 #include "bulkshift/assess/results_report.hpp"
 #include "bulkshift/core/diagnostics.hpp"
+#include "bulkshift/pdf/pdf_html.hpp"
+#include "bulkshift/pdf/report_pdf.hpp"
+#include "bulkshift/rules/problems.hpp"
 #include "project.hpp"
 
 namespace bulkshift::gui {
@@ -65,86 +64,192 @@ QStringList rulesetEditions() {
 ReportPage::ReportPage(Project& project, QWidget* parent) : QWidget(parent), m_project(project) {
   auto* outer = new QVBoxLayout(this);
   auto* bar = new QHBoxLayout;
+  m_assess = new QPushButton(tr("&Assess condition"), this);
+  m_assess->setToolTip(tr("Assess this loading condition against the rule catalogue, as bulkshift assess (Ctrl+Shift+A)"));
+  m_simulate = new QComboBox(this);
+  m_simulate->addItem(tr("simulate: as the condition says"), QString());
+  for (const char* m : {"none", "tilt", "roll", "all"}) m_simulate->addItem(tr("simulate: %1").arg(QLatin1String(m)), QString::fromLatin1(m));
+  m_simulate->setToolTip(tr("Which simulations the assessment runs (bulkshift assess --simulate): none, the virtual "
+                            "tilting test, the coupled roll, or both; by default the condition's /simulations/mode"));
+  m_cancel = new QPushButton(tr("Cancel"), this);
+  m_cancel->setEnabled(false);
+  m_cancel->setToolTip(tr("Stop the assessment (Esc)"));
+  m_progress = new QProgressBar(this);
+  m_progress->setRange(0, 1000);
+  m_stage = new QLabel(this);
   auto* refreshButton = new QPushButton(tr("Refresh"), this);
-  refreshButton->setToolTip(tr("Rebuild the report from the project's results"));
+  refreshButton->setToolTip(tr("Rebuild the report from the project (the last assessment, or the results)"));
+  bar->addWidget(m_assess);
+  bar->addWidget(m_simulate);
+  bar->addWidget(m_cancel);
+  bar->addWidget(m_progress, 1);
+  bar->addWidget(m_stage);
   bar->addWidget(refreshButton);
-  bar->addStretch(1);
   outer->addLayout(bar);
-  m_note = new QLabel(tr("Rules are not evaluated yet: the assessment service (bulkshift assess) is not available in this "
-                         "build, so the report lists the simulation results and names the rule sets as not evaluated "
-                         "(overall INCOMPLETE). Export: File \u2192 Export report (HTML Ctrl+E, PDF Ctrl+P, JSON Ctrl+J)."),
-                      this);
+  m_note = new QLabel(this);
   m_note->setWordWrap(true);
   m_note->setStyleSheet(QStringLiteral("color: #805000;"));
   outer->addWidget(m_note);
+  m_status = new QLabel(this);
+  m_status->setWordWrap(true);
+  m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  outer->addWidget(m_status);
   m_preview = new QTextBrowser(this);
   m_preview->setOpenLinks(false);
   outer->addWidget(m_preview, 1);
   connect(refreshButton, &QPushButton::clicked, this, &ReportPage::refresh);
+  connect(m_assess, &QPushButton::clicked, this, [this] {
+    QString e;
+    if (!runAssessment(&e)) setStatus(e, true);
+  });
+  connect(m_cancel, &QPushButton::clicked, this, &ReportPage::cancel);
+  connect(&m_watcher, &QFutureWatcher<AssessOutcome>::progressValueChanged, m_progress, &QProgressBar::setValue);
+  connect(&m_watcher, &QFutureWatcher<AssessOutcome>::progressTextChanged, m_stage, &QLabel::setText);
+  connect(&m_watcher, &QFutureWatcher<AssessOutcome>::finished, this, &ReportPage::onAssessmentFinished);
   connect(&m_project, &Project::resultsChanged, this, &ReportPage::refresh);
-  connect(&m_project, &Project::documentChanged, this, &ReportPage::refresh);
+  connect(&m_project, &Project::documentChanged, this, [this] {
+    setStatus(QString());
+    refresh();
+  });
   QString why;
   m_catalogue = loadCatalogue(&why);
   refresh();
 }
 
-ReportPage::~ReportPage() = default;
-
-void ReportPage::refresh() {
-  assess::ResultsReportInput in;
-  in.inputFile = m_project.inputFile().toStdString();
-  in.document = m_project.document();
-  in.toolVersion = std::string("bulkshift-gui ") + BULKSHIFT_VERSION;
-  in.date = QDateTime::currentDateTime().toString(Qt::ISODate).toStdString();
-  const auto& res = m_project.results();
-  if (res.contains("tilt")) in.tilt = res["tilt"];
-  if (res.contains("roll_frozen")) in.rollFrozen = res["roll_frozen"];
-  if (res.contains("roll_granular")) in.rollGranular = res["roll_granular"];
-  in.catalogue = m_catalogue.get();
-  try {
-    m_report = assess::resultsReport(in);
-  } catch (const core::InputError& e) {
-    m_report = rules::Report{};
-    rules::ReportSection s;
-    s.title = "The saved results could not be read";
-    s.paragraphs.push_back(e.diagnostics().str());
-    m_report.sections.push_back(s);
-  }
-  m_html = rules::renderHtml(m_report);
-  auto* doc = m_preview->document();
-  doc->clear();
-  m_preview->setHtml(htmlWithImages(*doc, 1.0));
+ReportPage::~ReportPage() {
+  m_token.cancel();
+  m_watcher.waitForFinished();
 }
 
-QString ReportPage::htmlWithImages(QTextDocument& doc, double scale) const {
-  QString html = QString::fromStdString(m_html);
-  static const QRegularExpression svgRe(QStringLiteral("<svg\\b.*?</svg>"), QRegularExpression::DotMatchesEverythingOption);
-  QString out;
-  qsizetype pos = 0;
-  int n = 0;
-  auto it = svgRe.globalMatch(html);
-  while (it.hasNext()) {
-    const auto m = it.next();
-    out += html.mid(pos, m.capturedStart() - pos);
-    pos = m.capturedEnd();
-    QSvgRenderer r(m.captured(0).toUtf8());
-    QSizeF sz = r.defaultSize();
-    if (sz.isEmpty()) sz = QSizeF(760, 460);
-    const double w = std::min(640.0, sz.width());
-    const QSize px = (sz * (w / sz.width()) * scale * 2).toSize();
-    QImage img(px, QImage::Format_ARGB32_Premultiplied);
-    img.fill(Qt::white);
-    {
-      QPainter p(&img);
-      p.setRenderHint(QPainter::Antialiasing);
-      r.render(&p);
-    }
-    const QUrl url(QStringLiteral("bsfig://%1").arg(n++));
-    doc.addResource(QTextDocument::ImageResource, url, img);
-    out += QStringLiteral("<img src=\"%1\" width=\"%2\">").arg(url.toString()).arg(static_cast<int>(w));
+QString ReportPage::statusText() const { return m_status->text(); }
+
+void ReportPage::setStatus(const QString& text, bool error) {
+  m_status->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
+  m_status->setText(text);
+}
+
+void ReportPage::setSimulate(const QString& mode) {
+  const int i = m_simulate->findData(mode);
+  m_simulate->setCurrentIndex(i < 0 ? 0 : i);
+}
+
+bool ReportPage::runAssessment(QString* error) {
+  if (m_running) return false;
+  if (m_project.kind() != assess::DocumentKind::Condition) {
+    if (error) *error = tr("This project is not a loading condition (open one such as examples/conditions/default.json).");
+    return false;
   }
-  out += html.mid(pos);
-  return out;
+  assess::AssessmentRequest req;
+  try {
+    req.condition = assess::parseCondition(m_project.document(), m_project.inputFile().toStdString(), m_project.baseDir().toStdString());
+  } catch (const core::InputError& e) {
+    if (error) *error = QString::fromStdString(e.diagnostics().str());
+    return false;
+  }
+  req.simulate = req.condition.simulate.mode;
+  if (const QString m = m_simulate->currentData().toString(); !m.isEmpty()) {
+    const auto mode = assess::simulateModeFromString(m.toStdString());
+    if (!mode) {
+      if (error) *error = tr("--simulate: expected none, tilt, roll or all, got \"%1\"").arg(m);
+      return false;
+    }
+    req.simulate = *mode;
+  }
+  req.formats.clear();  // nothing written: the page previews and exports
+  req.outDir.clear();
+  req.toolVersion = std::string("bulkshift-gui ") + BULKSHIFT_VERSION;
+  m_token = assess::CancelToken();
+  m_running = true;
+  m_assess->setEnabled(false);
+  m_cancel->setEnabled(true);
+  m_progress->setValue(0);
+  m_stage->setText(tr("starting"));
+  setStatus(tr("Assessing %1 (simulate %2)...").arg(m_project.displayName(), QString::fromLatin1(assess::toString(req.simulate))));
+  emit runningChanged(true);
+  m_watcher.setFuture(startAssessment(std::move(req), m_token));
+  return true;
+}
+
+void ReportPage::cancel() {
+  if (!m_running) return;
+  m_token.cancel();
+  m_stage->setText(tr("cancelling"));
+}
+
+void ReportPage::onAssessmentFinished() {
+  m_running = false;
+  m_assess->setEnabled(m_project.kind() == assess::DocumentKind::Condition);
+  m_cancel->setEnabled(false);
+  AssessOutcome o;
+  if (m_watcher.future().resultCount() > 0) o = m_watcher.resultAt(m_watcher.future().resultCount() - 1);
+  if (!o.error.isEmpty()) {
+    setStatus(o.error, true);
+    m_stage->setText(tr("failed"));
+  } else if (o.cancelled) {
+    setStatus(tr("Cancelled: no report (as bulkshift assess)."));
+    m_stage->setText(tr("cancelled"));
+  } else if (o.hasValue) {
+    m_progress->setValue(1000);
+    m_stage->setText(tr("done"));
+    const auto& rep = o.value.report;
+    setStatus(tr("Overall: %1; cargo-shift risk: %2; %3 finding(s).")
+                  .arg(QString::fromLatin1(rules::toString(rep.overall)), QString::fromLatin1(rules::toString(rep.risk)))
+                  .arg(rep.findings.size()));
+    // kept with the project as the report's JSON (read back by rules::reportFromJson)
+    m_project.setResult("assessment", nlohmann::json::parse(rules::renderJson(rep)));  // refresh() follows
+  }
+  emit runningChanged(false);
+  emit runFinished(o.cancelled, o.error);
+}
+
+void ReportPage::refresh() {
+  const bool isCondition = m_project.kind() == assess::DocumentKind::Condition;
+  m_assess->setEnabled(isCondition && !m_running);
+  m_simulate->setEnabled(isCondition);
+  const auto& res = m_project.results();
+  m_isAssessment = false;
+  if (isCondition && res.contains("assessment")) {
+    try {
+      m_report = rules::reportFromJson(res["assessment"].dump());
+      m_isAssessment = true;
+      m_note->setText(tr("The assessment of this loading condition (the same report as bulkshift assess). "
+                         "Export: File \u2192 Export report (HTML Ctrl+E, PDF Ctrl+P, JSON Ctrl+J)."));
+    } catch (const rules::CatalogueError& e) {
+      setStatus(QString::fromStdString(e.what()), true);
+    }
+  }
+  if (!m_isAssessment) {
+    assess::ResultsReportInput in;
+    in.inputFile = m_project.inputFile().toStdString();
+    in.document = m_project.document();
+    in.toolVersion = std::string("bulkshift-gui ") + BULKSHIFT_VERSION;
+    in.date = QDateTime::currentDateTime().toString(Qt::ISODate).toStdString();
+    if (res.contains("tilt")) in.tilt = res["tilt"];
+    if (res.contains("roll_frozen")) in.rollFrozen = res["roll_frozen"];
+    if (res.contains("roll_granular")) in.rollGranular = res["roll_granular"];
+    in.catalogue = m_catalogue.get();
+    try {
+      m_report = assess::resultsReport(in);
+    } catch (const core::InputError& e) {
+      m_report = rules::Report{};
+      rules::ReportSection sec;
+      sec.title = "The saved results could not be read";
+      sec.paragraphs.push_back(e.diagnostics().str());
+      m_report.sections.push_back(sec);
+    }
+    m_note->setText(isCondition ? tr("A loading condition: Assess it (Ctrl+Shift+A) to evaluate the rules and see its report.")
+                                : tr("The report of this project's simulation results; no rule is evaluated (rules need a "
+                                     "loading condition: open one, e.g. examples/conditions/default.json, and Assess it). "
+                                     "Export: File \u2192 Export report (HTML Ctrl+E, PDF Ctrl+P, JSON Ctrl+J)."));
+  }
+  showReport();
+}
+
+void ReportPage::showReport() {
+  m_html = rules::renderHtml(m_report);  // the HTML export
+  auto* doc = m_preview->document();
+  doc->clear();
+  m_preview->setHtml(pdf::reportDocumentHtml(*doc, m_report, 1.0));  // the PDF's layout
 }
 
 bool ReportPage::exportHtml(const QString& path, QString* error) { return writeText(path, m_html, error); }
@@ -152,20 +257,9 @@ bool ReportPage::exportHtml(const QString& path, QString* error) { return writeT
 bool ReportPage::exportJson(const QString& path, QString* error) { return writeText(path, rules::renderJson(m_report), error); }
 
 bool ReportPage::exportPdf(const QString& path, QString* error) {
-  QPdfWriter writer(path);
-  writer.setPageSize(QPageSize(QPageSize::A4));
-  writer.setResolution(150);
-  writer.setTitle(QString::fromStdString(m_report.header.title));
-  writer.setCreator(QStringLiteral("bulkshift-gui ") + QStringLiteral(BULKSHIFT_VERSION));
-  QTextDocument doc;
-  doc.setHtml(htmlWithImages(doc, 1.5));
-  doc.print(&writer);
-  QFile f(path);
-  if (!f.exists() || f.size() == 0) {
-    if (error) *error = path + tr(": cannot write the PDF");
-    return false;
-  }
-  return true;
+  const std::string err = pdf::writeReportPdf(m_report, path.toStdString(), std::string("bulkshift-gui ") + BULKSHIFT_VERSION);
+  if (!err.empty() && error) *error = QString::fromStdString(err);
+  return err.empty();
 }
 
 QString ReportPage::previewText() const { return m_preview->toPlainText(); }

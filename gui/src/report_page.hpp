@@ -1,17 +1,26 @@
 #pragma once
-// The report page: a preview of the report of the project's results and its export as
-// self-contained HTML (rules::renderHtml), JSON (rules::renderJson) and PDF (the same HTML
-// through QTextDocument onto a QPdfWriter, figures drawn from their SVG by QtSvg).
+// The report page: for a loading condition, runs the assessment (assess::runAssessment off
+// the GUI thread, as `bulkshift assess`) and previews its report; for other documents, the
+// report of the project's results. Export as self-contained HTML (rules::renderHtml), JSON
+// (rules::renderJson) and PDF (gui/pdf: bulkshift_pdf, the same renderer as
+// `bulkshift assess --format pdf`).
+#include <QFutureWatcher>
 #include <QWidget>
 
 #include <memory>
 
+#include "bulkshift/assess/assessment.hpp"
+#include "job_runner.hpp"
+
 #include "bulkshift/rules/catalogue.hpp"
 #include "bulkshift/rules/report.hpp"
 
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
 class QTextBrowser;
 class QTextDocument;
-class QLabel;
 
 namespace bulkshift::gui {
 
@@ -30,12 +39,36 @@ class ReportPage final : public QWidget {
   bool exportPdf(const QString& path, QString* error);
   QString previewText() const;
 
+  /// Assesses the project's loading condition (simulate: the combo box, by default the
+  /// condition's /simulations/mode). False and `error` if it cannot start.
+  bool runAssessment(QString* error = nullptr);
+  /// "none", "tilt", "roll" or "all"; "" = the condition's own.
+  void setSimulate(const QString& mode);
+  void cancel();
+  bool isRunning() const { return m_running; }
+  /// The report on show is an assessment of the condition (not the results-only report).
+  bool isAssessment() const { return m_isAssessment; }
+  QString statusText() const;
+
+ signals:
+  void runningChanged(bool running);
+  void runFinished(bool cancelled, const QString& error);
+
  private:
-  /// The report HTML with every inline <svg> replaced by an image resource of `doc`.
-  QString htmlWithImages(QTextDocument& doc, double scale) const;
+  void onAssessmentFinished();
+  void showReport();
+  void setStatus(const QString& text, bool error = false);
   Project& m_project;
   QTextBrowser* m_preview = nullptr;
   QLabel* m_note = nullptr;
+  QLabel* m_status = nullptr;
+  QPushButton *m_assess = nullptr, *m_cancel = nullptr;
+  QComboBox* m_simulate = nullptr;
+  QProgressBar* m_progress = nullptr;
+  QLabel* m_stage = nullptr;
+  QFutureWatcher<AssessOutcome> m_watcher;
+  assess::CancelToken m_token;
+  bool m_running = false, m_isAssessment = false;
   rules::Report m_report;
   std::string m_html;
   std::unique_ptr<rules::Catalogue> m_catalogue;

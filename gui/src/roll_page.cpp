@@ -9,6 +9,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 #include "bulkshift/assess/case_io.hpp"
 #include "bulkshift/assess/results_report.hpp"
 #include "bulkshift/core/vec.hpp"
@@ -124,6 +126,18 @@ bool RollPage::run(assess::CargoMode mode, const QStringList& edits, QString* er
   }
   req.cargo = mode;
   req.outDir.clear();
+  // Live views: every recorded sample (roll history) and the hull with its cargo at up to
+  // 30 Hz, from the worker thread to this one (RollLive).
+  req.run.frameInterval = 1.0 / 30;
+  req.run.observer = std::make_shared<RollLive>(
+      this, [this](double t, double phi, core::Vec2 com) { onLiveSample(t, phi, com); },
+      [this](std::shared_ptr<const assess::RollFrame> f) { onLiveFrame(f); });
+  m_liveT.clear();
+  m_livePhi.clear();
+  m_liveCom.reset();
+  m_liveSamples = m_liveFrames = 0;
+  m_plotClock.invalidate();
+  m_hull->setParticles(nullptr);
   m_mode = mode;
   m_token = assess::CancelToken();
   m_running = true;
@@ -145,8 +159,46 @@ void RollPage::cancel() {
   m_stage->setText(tr("cancelling"));
 }
 
+void RollPage::onLiveSample(double t, double phi, core::Vec2 com) {
+  if (!m_running) return;
+  ++m_liveSamples;
+  m_liveT.push_back(t);
+  m_livePhi.push_back(phi * core::kRadToDeg);
+  m_liveCom = com;
+  // the SVG plot is redrawn at most 10 times a second (a frozen run records fast)
+  if (!m_plotClock.isValid() || m_plotClock.elapsed() >= 100) {
+    m_plotClock.start();
+    showLiveHistory();
+  }
+}
+
+void RollPage::onLiveFrame(const std::shared_ptr<const assess::RollFrame>& f) {
+  if (!m_running || !f) return;
+  ++m_liveFrames;
+  m_hull->setParticles(f->x.empty() ? nullptr : f);
+  m_hull->setHeel(f->phi, m_liveCom);
+}
+
+void RollPage::showLiveHistory() {
+  // The running case's history so far, overlaid on the other cargo's saved one.
+  nlohmann::json t = nlohmann::json::array(), phi = nlohmann::json::array();
+  const std::size_t stride = std::max<std::size_t>(1, (m_liveT.size() + 1999) / 2000);
+  for (std::size_t k = 0; k < m_liveT.size(); k += stride) {
+    t.push_back(m_liveT[k]);
+    phi.push_back(m_livePhi[k]);
+  }
+  const nlohmann::json live = {{"history", {{"t_s", t}, {"phi_deg", phi}}}};
+  const auto& res = m_project.results();
+  const bool frozen = m_mode == assess::CargoMode::Frozen;
+  const nlohmann::json other = res.contains(frozen ? "roll_granular" : "roll_frozen") ? res[frozen ? "roll_granular" : "roll_frozen"]
+                                                                                     : nlohmann::json();
+  const std::string svg = frozen ? assess::rollHistorySvg(live, other) : assess::rollHistorySvg(other, live);
+  if (!svg.empty()) m_history->setSvg(svg);
+}
+
 void RollPage::onFinished() {
   m_running = false;
+  if (!m_liveT.empty()) showLiveHistory();  // the last samples (superseded by the result, if any)
   const bool isRoll = m_project.kind() == assess::DocumentKind::Roll;
   m_runFrozen->setEnabled(isRoll);
   m_runGranular->setEnabled(isRoll);
@@ -178,9 +230,9 @@ void RollPage::loadFromProject() {
     try {
       const auto req = assess::parseRollCase(m_project.document(), m_project.inputFile().toStdString(), m_project.baseDir().toStdString());
       m_hull->setVessel(req.vessel, req.hold, req.packing.fillHeight);
+      if (!m_running) m_hull->setParticles(nullptr);
       m_hull->setHeel(0.0);
-      setStatus(tr("Ready. Live hull and roll views during a run are not available yet (the roll service has no observer "
-                   "hook): the history and the final heel appear when the run ends."));
+      setStatus(tr("Ready. During a run the hull, the hold with its cargo and the roll history are shown live."));
     } catch (const core::InputError& e) {
       m_hull->setVessel(std::nullopt, 0, 0);
       m_hull->setMessage(tr("The case has errors (see the Condition page)."));

@@ -2,8 +2,13 @@
 // The roll page: coupled roll in regular beam seas (assess::runRoll off the GUI thread),
 // frozen and granular cargo, the hull section with its waterline and hold, the roll-angle
 // history of both cargo models overlaid, the response metrics and the capsize status.
+#include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QWidget>
+
+#include <memory>
+#include <optional>
+#include <vector>
 
 #include "bulkshift/assess/roll.hpp"
 #include "job_runner.hpp"
@@ -28,6 +33,9 @@ class RollPage final : public QWidget {
   void cancel();
   bool isRunning() const { return m_running; }
   QString statusText() const;
+  /// Live views of the last run: observer samples received and frames drawn.
+  int liveSamples() const { return m_liveSamples; }
+  int liveFrames() const { return m_liveFrames; }
 
  signals:
   void runningChanged(bool running);
@@ -37,6 +45,9 @@ class RollPage final : public QWidget {
   void onFinished();
   void loadFromProject();
   void showResults();
+  void onLiveSample(double t, double phi, core::Vec2 com);
+  void onLiveFrame(const std::shared_ptr<const assess::RollFrame>& f);
+  void showLiveHistory();
   void setStatus(const QString& text, bool error = false);
   Project& m_project;
   QPushButton *m_runFrozen = nullptr, *m_runGranular = nullptr, *m_cancel = nullptr;
@@ -49,6 +60,10 @@ class RollPage final : public QWidget {
   assess::CancelToken m_token;
   assess::CargoMode m_mode = assess::CargoMode::Frozen;
   bool m_running = false;
+  std::vector<double> m_liveT, m_livePhi;  ///< s, deg: the running case's history so far
+  std::optional<core::Vec2> m_liveCom;
+  QElapsedTimer m_plotClock;
+  int m_liveSamples = 0, m_liveFrames = 0;
 };
 
 /// A roll result as the project keeps it: RollResult::toJson plus "history" (t_s, phi_deg,

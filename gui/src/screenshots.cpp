@@ -9,7 +9,9 @@
 
 #include "condition_page.hpp"
 #include "main_window.hpp"
+#include "report_page.hpp"
 #include "roll_page.hpp"
+#include "sweep_page.hpp"
 #include "tilt_page.hpp"
 
 namespace bulkshift::gui {
@@ -59,13 +61,15 @@ int screenshotTour(MainWindow& w, const QString& dir, const QString& sourceDir) 
     std::fprintf(stderr, "bulkshift-gui: %s\n", qPrintable(error));
     return 1;
   }
-  waitFor([&] { return !w.tiltPage()->isRunning() || w.tiltPage()->progressValue() > 700; }, 600000);
-  ok = grab(QStringLiteral("03-tilt-running")) && ok;
+  // live: the running seed's particles and CoM curve (observer frames and samples)
+  waitFor([&] { return !w.tiltPage()->isRunning() || (w.tiltPage()->progressValue() > 700 && w.tiltPage()->liveFrames() > 0); },
+          600000);
+  ok = grab(QStringLiteral("03-tilt-live")) && ok;
   waitFor([&] { return !w.tiltPage()->isRunning(); }, 900000);
   ok = grab(QStringLiteral("04-tilt-done")) && ok;
   w.showPage(MainWindow::Report);
   ok = grab(QStringLiteral("05-report-tilt")) && ok;
-  // the roll page: the seed's barge, frozen cargo, 20 s
+  // the roll page: the seed's barge, frozen cargo, 20 s, grabbed while it runs and done
   if (!w.openFile(QDir(sourceDir).filePath(QStringLiteral("examples/paper-barge/roll.json")), &error)) {
     std::fprintf(stderr, "bulkshift-gui: %s\n", qPrintable(error));
     return 1;
@@ -73,16 +77,53 @@ int screenshotTour(MainWindow& w, const QString& dir, const QString& sourceDir) 
   w.showPage(MainWindow::Condition);
   ok = grab(QStringLiteral("06-condition-roll")) && ok;
   w.showPage(MainWindow::Roll);
+  // granular first, coarse grains for a quick pour (the live hold with its moving cargo)
+  if (!w.rollPage()->run(assess::CargoMode::Granular,
+                         {QStringLiteral("/roll/duration_s=1.5"), QStringLiteral("/particles/size/d_min_m=0.009"),
+                          QStringLiteral("/particles/size/d_max_m=0.011")},
+                         &error)) {
+    std::fprintf(stderr, "bulkshift-gui: %s\n", qPrintable(error));
+    return 1;
+  }
+  waitFor([&] { return !w.rollPage()->isRunning() || w.rollPage()->liveSamples() > 60; }, 900000);
+  ok = grab(QStringLiteral("07-roll-granular-live")) && ok;
+  waitFor([&] { return !w.rollPage()->isRunning(); }, 900000);
   if (!w.rollPage()->run(assess::CargoMode::Frozen, {QStringLiteral("/roll/duration_s=20")}, &error)) {
     std::fprintf(stderr, "bulkshift-gui: %s\n", qPrintable(error));
     return 1;
   }
   waitFor([&] { return !w.rollPage()->isRunning(); }, 600000);
-  ok = grab(QStringLiteral("07-roll")) && ok;
+  ok = grab(QStringLiteral("08-roll")) && ok;
+  // a frozen-cargo sweep over w with A_crit(w)
   w.showPage(MainWindow::Sweep);
-  ok = grab(QStringLiteral("08-sweep")) && ok;
+  const QString sweepDir = QDir(QDir::tempPath()).filePath(QStringLiteral("bulkshift-gui-tour-sweep"));
+  QDir(sweepDir).removeRecursively();
+  w.sweepPage()->setGrid(QStringLiteral("3.6:5.2:0.2"), QStringLiteral("0.005,0.01"), true, false, 20.0, true);
+  w.sweepPage()->setOutDir(sweepDir);
+  if (!w.sweepPage()->run(&error)) {
+    std::fprintf(stderr, "bulkshift-gui: %s\n", qPrintable(error));
+    return 1;
+  }
+  waitFor([&] { return !w.sweepPage()->isRunning(); }, 900000);
+  ok = grab(QStringLiteral("09-sweep")) && ok;
   w.showPage(MainWindow::Report);
-  ok = grab(QStringLiteral("09-report-roll")) && ok;
+  ok = grab(QStringLiteral("10-report-roll")) && ok;
+  // a loading condition assessed: the report with its findings
+  if (!w.openFile(QDir(sourceDir).filePath(QStringLiteral("examples/conditions/default.json")), &error)) {
+    std::fprintf(stderr, "bulkshift-gui: %s\n", qPrintable(error));
+    return 1;
+  }
+  w.showPage(MainWindow::Condition);
+  ok = grab(QStringLiteral("11-condition-loading")) && ok;
+  w.showPage(MainWindow::Report);
+  w.reportPage()->setSimulate(QStringLiteral("none"));
+  if (!w.reportPage()->runAssessment(&error)) {
+    std::fprintf(stderr, "bulkshift-gui: %s\n", qPrintable(error));
+    return 1;
+  }
+  waitFor([&] { return !w.reportPage()->isRunning(); }, 600000);
+  ok = grab(QStringLiteral("12-report-assessment")) && ok;
+  QDir(sweepDir).removeRecursively();
   return ok ? 0 : 1;
 }
 

@@ -1,29 +1,283 @@
 #include "sweep_page.hpp"
 
+#include <QCheckBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTableWidget>
 #include <QVBoxLayout>
+
+#include <thread>
+
+#include "bulkshift/assess/sweep_grid.hpp"
+#include "bulkshift/core/diagnostics.hpp"
+#include "project.hpp"
+#include "views.hpp"
 
 namespace bulkshift::gui {
 
-SweepPage::SweepPage(QWidget* parent) : QWidget(parent) {
-  auto* l = new QVBoxLayout(this);
-  auto* title = new QLabel(tr("<h3>Sweep: response curves and critical wave amplitude</h3>"), this);
-  auto* text = new QLabel(tr("<p><b>Not available yet.</b> The sweep service (roll cases over wave frequency \u00d7 amplitude "
-                             "\u00d7 cargo model, the seed paper's Fig. 5, and the critical amplitude A_crit(\u03c9)) is "
-                             "still being written in assess/; this page will run it with progress and cancel, and show "
-                             "the response curves and A_crit(\u03c9) as SVG plots, once it is committed.</p>"
-                             "<p>Meanwhile: run single roll cases on the Roll page (frozen and granular), or use "
-                             "<code>bulkshift roll</code> on the command line.</p>"),
-                          this);
-  text->setWordWrap(true);
-  auto* run = new QPushButton(tr("Run sweep"), this);
-  run->setEnabled(false);
-  run->setToolTip(tr("Not available yet: the sweep service is not in this build"));
-  l->addWidget(title);
-  l->addWidget(text);
-  l->addWidget(run, 0, Qt::AlignLeft);
-  l->addStretch(1);
+namespace {
+QString readText(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return {};
+  return QString::fromUtf8(f.readAll());
+}
+QString num(const nlohmann::json& j, const char* key, int prec = 3) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return QStringLiteral("-");
+  return QString::number(j[key].get<double>(), 'g', prec + 1);
+}
+}  // namespace
+
+SweepPage::SweepPage(Project& project, QWidget* parent) : QWidget(parent), m_project(project) {
+  auto* outer = new QVBoxLayout(this);
+  auto* form = new QFormLayout;
+  m_omegas = new QLineEdit(QStringLiteral("3.6:5.2:0.4"), this);
+  m_omegas->setToolTip(tr("Wave frequencies w, rad/s: LO:HI:STEP or a list W,W,... (bulkshift sweep --omega)"));
+  m_amplitudes = new QLineEdit(QStringLiteral("0.005,0.01"), this);
+  m_amplitudes->setToolTip(tr("Wave amplitudes A, m: a list A,A,... or LO:HI:STEP (bulkshift sweep --amplitude)"));
+  auto* cargo = new QHBoxLayout;
+  m_frozen = new QCheckBox(tr("frozen"), this);
+  m_frozen->setChecked(true);
+  m_granular = new QCheckBox(tr("granular (DEM, slow)"), this);
+  m_critical = new QCheckBox(tr("critical amplitude A_crit(w) (M3; many runs per frequency)"), this);
+  cargo->addWidget(m_frozen);
+  cargo->addWidget(m_granular);
+  cargo->addWidget(m_critical);
+  cargo->addStretch(1);
+  m_duration = new QDoubleSpinBox(this);
+  m_duration->setRange(0.0, 1e5);
+  m_duration->setDecimals(1);
+  m_duration->setValue(20.0);
+  m_duration->setSuffix(tr(" s"));
+  m_duration->setSpecialValueText(tr("from case"));
+  m_duration->setToolTip(tr("Simulated time per case (bulkshift sweep --duration); \"from case\" uses /roll/duration_s"));
+  m_jobs = new QSpinBox(this);
+  m_jobs->setRange(1, 64);
+  m_jobs->setValue(static_cast<int>(std::max(1u, std::thread::hardware_concurrency() / 2)));
+  m_jobs->setToolTip(tr("Cases run at the same time, one thread each (results do not depend on it)"));
+  m_outDir = new QLineEdit(this);
+  m_outDir->setToolTip(tr("The sweep folder: sweep.csv, sweep.json, the plots and cases/ (finished cases are resumed)"));
+  form->addRow(tr("w (rad/s)"), m_omegas);
+  form->addRow(tr("A (m)"), m_amplitudes);
+  form->addRow(tr("cargo"), cargo);
+  form->addRow(tr("duration"), m_duration);
+  form->addRow(tr("jobs"), m_jobs);
+  form->addRow(tr("folder"), m_outDir);
+  outer->addLayout(form);
+  auto* bar = new QHBoxLayout;
+  m_run = new QPushButton(tr("Run &sweep"), this);
+  m_run->setToolTip(tr("Run the roll case of this project over w x A x cargo off the GUI thread"));
+  m_cancel = new QPushButton(tr("Cancel"), this);
+  m_cancel->setEnabled(false);
+  m_cancel->setToolTip(tr("Stop the sweep (Esc); finished cases stay in the folder and a rerun resumes them"));
+  m_progress = new QProgressBar(this);
+  m_progress->setRange(0, 1000);
+  m_stage = new QLabel(this);
+  m_stage->setMinimumWidth(200);
+  bar->addWidget(m_run);
+  bar->addWidget(m_cancel);
+  bar->addWidget(m_progress, 1);
+  bar->addWidget(m_stage);
+  outer->addLayout(bar);
+  m_status = new QLabel(this);
+  m_status->setWordWrap(true);
+  m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  outer->addWidget(m_status);
+  auto* split = new QSplitter(Qt::Vertical, this);
+  split->setObjectName(QStringLiteral("sweepSplitter"));
+  auto* plots = new QSplitter(Qt::Horizontal, split);
+  m_response = new SvgView(plots);
+  m_response->setToolTip(tr("Roll response against wave frequency, frozen cargo: mean amplitude and peak per wave amplitude (seed paper Fig. 5)"));
+  m_responseGranular = new SvgView(plots);
+  m_responseGranular->setToolTip(tr("Roll response against wave frequency, granular cargo"));
+  m_criticalPlot = new SvgView(plots);
+  m_criticalPlot->setToolTip(tr("Critical wave amplitude A_crit against w (capsize margin M3)"));
+  m_table = new QTableWidget(0, 7, split);
+  m_table->setHorizontalHeaderLabels({tr("cargo"), tr("w (rad/s)"), tr("A (m)"), tr("peak (deg)"), tr("mean amplitude (deg)"),
+                                      tr("capsized"), tr("A_crit (m)")});
+  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  m_table->verticalHeader()->setVisible(false);
+  m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 1);
+  outer->addWidget(split, 1);
+  connect(m_run, &QPushButton::clicked, this, [this] {
+    QString e;
+    if (!run(&e)) setStatus(e, true);
+  });
+  connect(m_cancel, &QPushButton::clicked, this, &SweepPage::cancel);
+  connect(&m_watcher, &QFutureWatcher<SweepOutcome>::progressValueChanged, m_progress, &QProgressBar::setValue);
+  connect(&m_watcher, &QFutureWatcher<SweepOutcome>::progressTextChanged, m_stage, &QLabel::setText);
+  connect(&m_watcher, &QFutureWatcher<SweepOutcome>::finished, this, &SweepPage::onFinished);
+  connect(&m_project, &Project::documentChanged, this, &SweepPage::loadFromProject);
+  loadFromProject();
+}
+
+SweepPage::~SweepPage() {
+  m_token.cancel();
+  m_watcher.waitForFinished();
+}
+
+QString SweepPage::statusText() const { return m_status->text(); }
+int SweepPage::rowCount() const { return m_table->rowCount(); }
+bool SweepPage::hasResponsePlot() const { return !m_response->isEmpty() || !m_responseGranular->isEmpty(); }
+bool SweepPage::hasCriticalPlot() const { return !m_criticalPlot->isEmpty(); }
+
+void SweepPage::setStatus(const QString& text, bool error) {
+  m_status->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
+  m_status->setText(text);
+}
+
+void SweepPage::setGrid(const QString& omegas, const QString& amplitudes, bool frozen, bool granular, double duration,
+                        bool critical) {
+  m_omegas->setText(omegas);
+  m_amplitudes->setText(amplitudes);
+  m_frozen->setChecked(frozen);
+  m_granular->setChecked(granular);
+  m_duration->setValue(duration);
+  m_critical->setChecked(critical);
+}
+void SweepPage::setOutDir(const QString& dir) { m_outDir->setText(dir); }
+
+bool SweepPage::run(QString* error) {
+  if (m_running) return false;
+  if (m_project.kind() != assess::DocumentKind::Roll) {
+    if (error) *error = tr("This project is not a roll case (open one such as examples/paper-barge/roll.json).");
+    return false;
+  }
+  assess::SweepRequest req;
+  try {
+    req.omegas = assess::parseSweepGrid("omega", m_omegas->text().trimmed().toStdString(), false);
+    req.amplitudes = assess::parseSweepGrid("amplitude", m_amplitudes->text().trimmed().toStdString(), true);
+  } catch (const core::InputError& e) {
+    if (error) *error = QString::fromStdString(e.diagnostics().str());
+    return false;
+  }
+  req.cargoes.clear();
+  if (m_frozen->isChecked()) req.cargoes.push_back(assess::CargoMode::Frozen);
+  if (m_granular->isChecked()) req.cargoes.push_back(assess::CargoMode::Granular);
+  if (req.cargoes.empty()) {
+    if (error) *error = tr("--cargo: expected frozen, granular or frozen,granular (tick at least one)");
+    return false;
+  }
+  const QString dir = m_outDir->text().trimmed();
+  if (dir.isEmpty()) {
+    if (error) *error = tr("--out: expected a folder name, got \"\"");
+    return false;
+  }
+  // The case as the project holds it (edits included): the input file with every top-level
+  // part set to the project's (the CLI's --set POINTER=JSON), so relative references still
+  // resolve against the file's folder.
+  req.casePath = m_project.inputFile().toStdString();
+  for (const auto& [key, value] : m_project.document().items()) req.sets.push_back("/" + key + "=" + value.dump());
+  req.duration = m_duration->value();
+  req.jobs = m_jobs->value();
+  req.criticalAmplitude = m_critical->isChecked();
+  req.outDir = dir.toStdString();
+  m_runDir = dir;
+  m_token = assess::CancelToken();
+  m_running = true;
+  m_run->setEnabled(false);
+  m_cancel->setEnabled(true);
+  m_progress->setValue(0);
+  m_stage->setText(tr("starting"));
+  setStatus(tr("Running %1 case(s) in %2 ...")
+                .arg(req.omegas.size() * req.amplitudes.size() * req.cargoes.size())
+                .arg(QDir::toNativeSeparators(dir)));
+  emit runningChanged(true);
+  m_watcher.setFuture(startSweep(std::move(req), m_token));
+  return true;
+}
+
+void SweepPage::cancel() {
+  if (!m_running) return;
+  m_token.cancel();
+  m_stage->setText(tr("cancelling"));
+}
+
+void SweepPage::onFinished() {
+  m_running = false;
+  m_run->setEnabled(m_project.kind() == assess::DocumentKind::Roll);
+  m_cancel->setEnabled(false);
+  SweepOutcome o;
+  if (m_watcher.future().resultCount() > 0) o = m_watcher.resultAt(m_watcher.future().resultCount() - 1);
+  if (!o.error.isEmpty()) {
+    setStatus(o.error, true);
+    m_stage->setText(tr("failed"));
+  } else if (o.cancelled) {
+    setStatus(tr("Cancelled: the finished cases are kept in %1/cases; run again to resume.").arg(QDir::toNativeSeparators(m_runDir)));
+    m_stage->setText(tr("cancelled"));
+  } else if (o.hasValue) {
+    m_progress->setValue(1000);
+    const nlohmann::json table = o.value.toJson();
+    m_project.setResult("sweep", {{"out_dir", m_runDir.toStdString()}, {"table", table}});
+    showSweep(table, m_runDir);
+    setStatus(tr("Done: %1 case(s), %2 run, %3 resumed from %4.")
+                  .arg(o.value.rows.size())
+                  .arg(o.value.ran)
+                  .arg(o.value.resumed)
+                  .arg(QDir::toNativeSeparators(m_runDir)));
+    m_stage->setText(tr("done"));
+  }
+  emit runningChanged(false);
+  emit runFinished(o.cancelled, o.error);
+}
+
+void SweepPage::showSweep(const nlohmann::json& sweep, const QString& dir) {
+  const auto load = [&](SvgView* v, const QString& file, const QString& none) {
+    const QString svg = readText(QDir(dir).filePath(file));
+    if (svg.isEmpty()) v->setMessage(none);
+    else v->setSvg(svg.toStdString());
+  };
+  load(m_response, QStringLiteral("response_frozen.svg"), tr("Frozen cargo: not in this sweep."));
+  load(m_responseGranular, QStringLiteral("response_granular.svg"), tr("Granular cargo: not in this sweep."));
+  load(m_criticalPlot, QStringLiteral("critical_amplitude.svg"),
+       tr("A_crit(w): tick \"critical amplitude\" to search the capsize amplitude at every frequency."));
+  m_table->setRowCount(0);
+  if (!sweep.is_object() || !sweep.contains("cases")) return;
+  for (const auto& c : sweep["cases"]) {
+    const int row = m_table->rowCount();
+    m_table->insertRow(row);
+    const auto& crit = c.contains("m3_critical_amplitude") ? c["m3_critical_amplitude"] : nlohmann::json();
+    const QStringList cells{QString::fromStdString(c.value("cargo", std::string())), num(c, "omega_rad_per_s"),
+                            num(c, "amplitude_m"), num(c, "max_abs_roll_deg"), num(c, "mean_roll_amplitude_deg"),
+                            c.value("capsized", false) ? tr("YES at %1 s").arg(num(c, "capsize_time_s")) : tr("no"),
+                            crit.is_object() ? (crit.value("found", false) ? num(crit, "critical_amplitude_m")
+                                                                           : tr("> %1").arg(num(crit, "safe_below_m")))
+                                             : QStringLiteral("-")};
+    for (int k = 0; k < cells.size(); ++k) m_table->setItem(row, k, new QTableWidgetItem(cells[k]));
+  }
+}
+
+void SweepPage::loadFromProject() {
+  if (m_running) return;
+  const bool isRoll = m_project.kind() == assess::DocumentKind::Roll;
+  m_run->setEnabled(isRoll);
+  if (m_outDir->text().isEmpty() || !isRoll) {
+    const QString base = QFileInfo(m_project.inputFile()).completeBaseName();
+    m_outDir->setText(QDir(QDir::tempPath()).filePath(QStringLiteral("bulkshift-sweep-") + (base.isEmpty() ? QStringLiteral("case") : base)));
+  }
+  const auto& res = m_project.results();
+  if (res.contains("sweep") && res["sweep"].is_object()) {
+    const QString dir = QString::fromStdString(res["sweep"].value("out_dir", std::string()));
+    showSweep(res["sweep"].value("table", nlohmann::json()), dir);
+    setStatus(tr("Sweep read back from the project (plots from %1).").arg(QDir::toNativeSeparators(dir)));
+    return;
+  }
+  showSweep(nlohmann::json(), QString());
+  m_response->setMessage(isRoll ? tr("Run a sweep: the roll response against w (seed paper Fig. 5) appears here.")
+                                : tr("Open a roll case (e.g. examples/paper-barge/roll.json) to sweep it over w and A."));
+  setStatus(isRoll ? tr("Ready.") : QString());
 }
 
 }  // namespace bulkshift::gui

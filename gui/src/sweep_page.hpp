@@ -1,14 +1,70 @@
 #pragma once
-// The sweep page: response curves over wave frequency and A_crit(w). The sweep service is
-// not committed yet (assess::runSweep is in progress), so this page says so plainly.
+// The sweep page: roll cases over wave frequency x amplitude x cargo model (assess::runSweep
+// off the GUI thread, `bulkshift sweep`), with progress and cancel; the response curves (mean
+// roll amplitude and peak against w per amplitude, the seed paper's Fig. 5) and, on request,
+// the critical wave amplitude A_crit(w), drawn from the SVG the service writes into the
+// sweep folder; the table of cases. Finished cases stay in the folder, so a rerun resumes.
+#include <QFutureWatcher>
 #include <QWidget>
 
+#include "bulkshift/assess/roll.hpp"
+#include "job_runner.hpp"
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+
 namespace bulkshift::gui {
+
+class Project;
+class SvgView;
 
 class SweepPage final : public QWidget {
   Q_OBJECT
  public:
-  explicit SweepPage(QWidget* parent = nullptr);
+  explicit SweepPage(Project& project, QWidget* parent = nullptr);
+  ~SweepPage() override;
+  /// Starts the sweep with the page's fields (`error`: why it cannot start, the CLI's words).
+  bool run(QString* error = nullptr);
+  void cancel();
+  bool isRunning() const { return m_running; }
+  /// Fields, for tests and the screenshot tour: "LO:HI:STEP" or "V,V,...".
+  void setGrid(const QString& omegas, const QString& amplitudes, bool frozen, bool granular, double duration,
+               bool critical = false);
+  void setOutDir(const QString& dir);
+  QString statusText() const;
+  int rowCount() const;
+  bool hasResponsePlot() const;
+  bool hasCriticalPlot() const;
+
+ signals:
+  void runningChanged(bool running);
+  void runFinished(bool cancelled, const QString& error);
+
+ private:
+  void onFinished();
+  void loadFromProject();
+  void showSweep(const nlohmann::json& sweep, const QString& dir);
+  void setStatus(const QString& text, bool error = false);
+  Project& m_project;
+  QLineEdit *m_omegas = nullptr, *m_amplitudes = nullptr, *m_outDir = nullptr;
+  QCheckBox *m_frozen = nullptr, *m_granular = nullptr, *m_critical = nullptr;
+  QDoubleSpinBox* m_duration = nullptr;
+  QSpinBox* m_jobs = nullptr;
+  QPushButton *m_run = nullptr, *m_cancel = nullptr;
+  QProgressBar* m_progress = nullptr;
+  QLabel *m_stage = nullptr, *m_status = nullptr;
+  SvgView *m_response = nullptr, *m_responseGranular = nullptr, *m_criticalPlot = nullptr;
+  QTableWidget* m_table = nullptr;
+  QFutureWatcher<SweepOutcome> m_watcher;
+  assess::CancelToken m_token;
+  QString m_runDir;
+  bool m_running = false;
 };
 
 }  // namespace bulkshift::gui

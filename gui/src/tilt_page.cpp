@@ -148,12 +148,24 @@ bool TiltPage::run(const QStringList& edits, QString* error) {
   }
   m_motionSpeed = req.criteria.motionSpeed;
   m_seedCount = req.seeds.size();
+  m_protocol = req.protocol;
+  m_seedNumbers = req.seeds;
+  m_live.clear();
+  m_liveSamples = m_liveFrames = 0;
+  m_result.reset();
   m_token = assess::CancelToken();
   m_liveAngle = 0.0;
+  // Live views: every sample of the CoM curve and the particles at up to 30 Hz, from the
+  // worker thread(s) to this one (TiltLive).
+  req.frameInterval = 1.0 / 30;
+  req.observer = std::make_shared<TiltLive>(
+      this, [this](std::size_t k, const assess::TiltSample& t) { onLiveSample(k, t); },
+      [this](std::size_t k, std::shared_ptr<const assess::TiltSnapshot> f) { onLiveFrame(k, f); });
   m_particles->setSnapshot(std::nullopt, m_motionSpeed);
   m_particles->setAngle(0.0);
-  m_particles->setCaption(tr("running: live particle positions are not available yet (the tilt service has no observer "
-                             "hook); the snapshots at the critical angles appear as each seed finishes"));
+  m_particles->setCaption(tr("filling the box..."));
+  m_table->setRowCount(0);
+  showLivePlot();
   m_progress->setValue(0);
   m_stage->setText(tr("starting"));
   setStatus(tr("Running %n seed(s)...", nullptr, static_cast<int>(m_seedCount)));
@@ -174,22 +186,54 @@ void TiltPage::cancel() {
 void TiltPage::onProgressText(const QString& text) {
   m_stage->setText(text);
   if (auto a = stageAngle(text)) {
-    m_liveAngle = *a;
-    m_particles->setAngle(*a);
-    if (m_result) showResult(*m_result, true);
-    else m_plot->setSvg(assess::tiltComPlot(assess::TiltResult{}, m_liveAngle).render());
+    if (!m_liveAngle || std::fabs(*m_liveAngle - *a) > 1e-12) {
+      m_liveAngle = *a;
+      showLivePlot();
+    }
   }
+}
+
+void TiltPage::onLiveSample(std::size_t seedIndex, const assess::TiltSample& s) {
+  if (!m_running) return;
+  ++m_liveSamples;
+  m_live[seedIndex].push_back(s);
+  m_liveAngle = s.angle;
+  showLivePlot();
+}
+
+void TiltPage::onLiveFrame(std::size_t seedIndex, const std::shared_ptr<const assess::TiltSnapshot>& snap) {
+  if (!m_running || !snap) return;
+  ++m_liveFrames;
+  m_particles->setSnapshot(*snap, m_motionSpeed);
+  const std::uint64_t seed = seedIndex < m_seedNumbers.size() ? m_seedNumbers[seedIndex] : seedIndex + 1;
+  m_particles->setCaption(tr("seed %1 (%2 of %3), live").arg(seed).arg(seedIndex + 1).arg(m_seedCount));
+}
+
+void TiltPage::showLivePlot() {
+  assess::TiltResult r = m_result ? *m_result : assess::TiltResult{};
+  r.protocol = m_protocol;
+  for (const auto& [k, curve] : m_live) {
+    if (k < r.seeds.size() && m_result) continue;  // finished: its curve is in the result
+    assess::TiltSeedResult s;
+    s.seed = k < m_seedNumbers.size() ? m_seedNumbers[k] : k + 1;
+    s.curve = curve;
+    r.seeds.push_back(std::move(s));
+  }
+  m_plot->setSvg(assess::tiltComPlot(r, m_liveAngle).render());
 }
 
 void TiltPage::onResult(int index) {
   const TiltOutcome o = m_watcher.resultAt(index);
   if (!o.hasValue) return;
   m_result = o.value;
+  // finished seeds' live curves give way to their results
+  for (auto it = m_live.begin(); it != m_live.end();) it = it->first < o.value.seeds.size() ? m_live.erase(it) : std::next(it);
   showResult(o.value, !o.final);
 }
 
 void TiltPage::onFinished() {
   m_running = false;
+  m_live.clear();
   m_run->setEnabled(true);
   m_cancel->setEnabled(false);
   TiltOutcome last;
@@ -215,7 +259,8 @@ void TiltPage::onFinished() {
 }
 
 void TiltPage::showResult(const assess::TiltResult& r, bool live) {
-  m_plot->setSvg(assess::tiltComPlot(r, live ? m_liveAngle : std::nullopt).render());
+  if (live && m_running) showLivePlot();
+  else m_plot->setSvg(assess::tiltComPlot(r, std::nullopt).render());
   m_table->setRowCount(0);
   auto addRow = [&](const QStringList& cells) {
     const int row = m_table->rowCount();

@@ -5,7 +5,10 @@
 #include <QFutureWatcher>
 #include <QWidget>
 
+#include <map>
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include "bulkshift/assess/tilt.hpp"
 #include "job_runner.hpp"
@@ -44,6 +47,9 @@ class TiltPage final : public QWidget {
   /// The result on show (last run, or read back from the project).
   const std::optional<assess::TiltResult>& result() const { return m_result; }
   QTableWidget* anglesTable() const { return m_table; }
+  /// Live views of the last run: observer samples received and particle frames drawn.
+  int liveSamples() const { return m_liveSamples; }
+  int liveFrames() const { return m_liveFrames; }
 
  signals:
   void runningChanged(bool running);
@@ -54,6 +60,10 @@ class TiltPage final : public QWidget {
   void onResult(int index);
   void onFinished();
   void showResult(const assess::TiltResult& r, bool live);
+  void onLiveSample(std::size_t seedIndex, const assess::TiltSample& s);
+  void onLiveFrame(std::size_t seedIndex, const std::shared_ptr<const assess::TiltSnapshot>& snap);
+  /// The CoM plot of the finished seeds plus the curves of the running ones.
+  void showLivePlot();
   void loadFromProject();
   void setStatus(const QString& text, bool error = false);
   Project& m_project;
@@ -71,6 +81,10 @@ class TiltPage final : public QWidget {
   std::optional<double> m_liveAngle;
   double m_motionSpeed = 0.05;
   std::size_t m_seedCount = 0;
+  assess::TiltProtocol m_protocol;
+  std::vector<std::uint64_t> m_seedNumbers;
+  std::map<std::size_t, std::vector<assess::TiltSample>> m_live;  ///< running seeds' curves so far
+  int m_liveSamples = 0, m_liveFrames = 0;
   bool m_running = false;
 };
 

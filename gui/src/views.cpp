@@ -138,6 +138,10 @@ void HullView::setHeel(double phi, std::optional<core::Vec2> com) {
   m_com = com;
   update();
 }
+void HullView::setParticles(std::shared_ptr<const assess::RollFrame> frame) {
+  m_frame = std::move(frame);
+  update();
+}
 void HullView::setMessage(const QString& text) {
   m_message = text;
   update();
@@ -178,7 +182,18 @@ void HullView::paintEvent(QPaintEvent*) {
     QPainterPath holdPath;
     holdPath.addPolygon(poly(h));
     holdPath.closeSubpath();
-    if (m_fill > 0.0) {
+    if (m_frame && !m_frame->x.empty()) {
+      // the granular cargo as it moves (hull axes), coloured by kinetic energy
+      const double thr = 0.5 * m_frame->motionSpeed * m_frame->motionSpeed;
+      const double lo = std::log10(std::max(0.1 * thr, 1e-12)), hi = std::log10(std::max(10.0 * thr, 1e-11));
+      p.setPen(Qt::NoPen);
+      for (std::size_t k = 0; k < m_frame->x.size(); ++k) {
+        const double e = std::max(static_cast<double>(k < m_frame->ke.size() ? m_frame->ke[k] : 0.0f), 1e-300);
+        p.setBrush(keColor((std::log10(e) - lo) / (hi - lo)));
+        const double r = std::max(0.6, m_frame->r[k] * scale);
+        p.drawEllipse(X(earth({m_frame->x[k], m_frame->y[k]})), r, r);
+      }
+    } else if (m_fill > 0.0) {
       // the cargo: the hold below the fill height (hull axes), a level block as loaded
       double ymin = 1e300;
       for (const auto& pt : h) ymin = std::min(ymin, pt.y());

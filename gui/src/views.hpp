@@ -6,11 +6,13 @@
 #include <QWidget>
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "bulkshift/assess/hull.hpp"
+#include "bulkshift/assess/roll.hpp"
 #include "bulkshift/assess/tilt.hpp"
 
 namespace bulkshift::gui {
@@ -67,6 +69,9 @@ class HullView final : public QWidget {
   explicit HullView(QWidget* parent = nullptr);
   void setVessel(std::optional<assess::Vessel> v, std::size_t hold, double fillHeight);
   void setHeel(double phi, std::optional<core::Vec2> cargoCom = std::nullopt);
+  /// The granular cargo's particles (hull axes) drawn instead of the level block, coloured
+  /// by kinetic energy as the tilting box; null or empty: the block.
+  void setParticles(std::shared_ptr<const assess::RollFrame> frame);
   void setMessage(const QString& text);
   QSize sizeHint() const override { return {420, 300}; }
 
@@ -78,6 +83,7 @@ class HullView final : public QWidget {
   std::size_t m_hold = 0;
   double m_fill = 0.0, m_phi = 0.0;
   std::optional<core::Vec2> m_com;
+  std::shared_ptr<const assess::RollFrame> m_frame;
   QString m_message;
 };
 

@@ -5,6 +5,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLineEdit>
+#include <QProgressBar>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -18,6 +19,8 @@
 #include "main_window.hpp"
 #include "project.hpp"
 #include "report_page.hpp"
+#include "roll_page.hpp"
+#include "sweep_page.hpp"
 #include "tilt_page.hpp"
 
 using namespace bulkshift::gui;
@@ -145,6 +148,9 @@ class MainWindowTest final : public QObject {
     QVERIFY(page->result().has_value());
     QCOMPARE(page->result()->seeds.size(), std::size_t{1});
     QVERIFY(!page->result()->seeds[0].curve.empty());
+    // live: the observer handed every sample of the curve and some particle frames to the page
+    QCOMPARE(page->liveSamples(), static_cast<int>(page->result()->seeds[0].curve.size()));
+    QVERIFY2(page->liveFrames() > 0, "live particle frames were drawn");
     QCOMPARE(page->anglesTable()->rowCount(), 2);  // the seed and the mean
     QCOMPARE(page->anglesTable()->item(0, 0)->text(), QStringLiteral("1"));
     QVERIFY(w->project().results().contains("tilt"));
@@ -194,6 +200,94 @@ class MainWindowTest final : public QObject {
     QVERIFY(p.open(QIODevice::ReadOnly));
     QVERIFY(p.read(5) == "%PDF-");
     QVERIFY(p.size() > 10000);
+  }
+
+  void rollShowsTheHullAndHistoryLive() {
+    QString error;
+    QVERIFY2(w->openFile(example("paper-barge/roll.json"), &error), qPrintable(error));
+    RollPage* page = w->rollPage();
+    QSignalSpy finished(page, &RollPage::runFinished);
+    QVERIFY2(page->run(bulkshift::assess::CargoMode::Frozen, {QStringLiteral("/roll/duration_s=2")}, &error), qPrintable(error));
+    QVERIFY(finished.wait(120000));
+    QVERIFY2(finished.at(0).at(1).toString().isEmpty(), qPrintable(finished.at(0).at(1).toString()));
+    const auto& hist = w->project().results()["roll_frozen"]["history"]["t_s"];
+    QCOMPARE(page->liveSamples(), static_cast<int>(hist.size()));  // every sample (2 s at 0.01 s: no thinning)
+    QVERIFY(page->liveFrames() > 0);
+    // granular: the particles in the hold, live (coarse grains, a few DEM steps)
+    QVERIFY2(page->run(bulkshift::assess::CargoMode::Granular,
+                       {QStringLiteral("/roll/duration_s=0.05"), QStringLiteral("/particles/size/d_min_m=0.011"),
+                        QStringLiteral("/particles/size/d_max_m=0.013")},
+                       &error),
+             qPrintable(error));
+    QVERIFY(finished.wait(240000));
+    QVERIFY2(finished.at(1).at(1).toString().isEmpty(), qPrintable(finished.at(1).at(1).toString()));
+    QVERIFY(page->liveSamples() > 0);
+    QVERIFY(page->liveFrames() > 0);
+    QVERIFY(w->project().results().contains("roll_granular"));
+  }
+
+  void sweepRunsWithProgressAndShowsTheCurves() {
+    SweepPage* page = w->sweepPage();
+    QTemporaryDir dir;
+    QString error;
+    // bad input: the CLI's message
+    page->setGrid(QStringLiteral("5:4:1"), QStringLiteral("0.01"), true, false, 5.0);
+    QVERIFY(!page->run(&error));
+    QVERIFY2(error.contains(QStringLiteral("--omega: expected LO:HI:STEP with HI >= LO and STEP > 0, got \"5:4:1\"")), qPrintable(error));
+    page->setGrid(QStringLiteral("4.0,4.4"), QStringLiteral("0.01"), true, false, 5.0, true);
+    page->setOutDir(dir.filePath(QStringLiteral("sweep")));
+    QSignalSpy finished(page, &SweepPage::runFinished);
+    int maxProgress = 0;
+    QTimer probe;
+    connect(&probe, &QTimer::timeout, this, [&] {
+      if (auto* bar = page->findChild<QProgressBar*>()) maxProgress = std::max(maxProgress, bar->value());
+    });
+    probe.start(10);
+    QVERIFY2(page->run(&error), qPrintable(error));
+    QVERIFY(finished.wait(240000));
+    probe.stop();
+    QVERIFY2(finished.at(0).at(1).toString().isEmpty(), qPrintable(finished.at(0).at(1).toString()));
+    QVERIFY(maxProgress > 0);
+    QCOMPARE(page->rowCount(), 2);
+    QVERIFY(page->hasResponsePlot());
+    QVERIFY(page->hasCriticalPlot());
+    QVERIFY(w->project().results().contains("sweep"));
+    QVERIFY(QFile::exists(dir.filePath(QStringLiteral("sweep/sweep.csv"))));
+  }
+
+  void assessesTheLoadingConditionAndExports() {
+    QString error;
+    QVERIFY2(w->openFile(example("conditions/default.json"), &error), qPrintable(error));
+    QCOMPARE(w->project().kind(), bulkshift::assess::DocumentKind::Condition);
+    ReportPage* rep = w->reportPage();
+    QSignalSpy finished(rep, &ReportPage::runFinished);
+    rep->setSimulate(QStringLiteral("none"));
+    QVERIFY2(rep->runAssessment(&error), qPrintable(error));
+    QVERIFY(finished.wait(240000));
+    QVERIFY2(finished.at(0).at(1).toString().isEmpty(), qPrintable(finished.at(0).at(1).toString()));
+    QVERIFY(rep->isAssessment());
+    QVERIFY(!rep->report().findings.empty());
+    QVERIFY(rep->previewText().contains(QStringLiteral("Findings")));
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("a.pdf")), json = dir.filePath(QStringLiteral("a.json"));
+    QVERIFY2(rep->exportPdf(pdf, &error), qPrintable(error));
+    QVERIFY2(rep->exportJson(json, &error), qPrintable(error));
+    QFile j(json);
+    QVERIFY(j.open(QIODevice::ReadOnly));
+    const auto doc = nlohmann::json::parse(j.readAll().toStdString());
+    QCOMPARE(doc["findings"].size(), rep->report().findings.size());
+    QFile p(pdf);
+    QVERIFY(p.open(QIODevice::ReadOnly));
+    QVERIFY(p.read(5) == "%PDF-");
+    // bad input: the same message as bulkshift assess (tests/cli/exe_assess_test.cpp)
+    QVERIFY(w->project().setValue("/holds/0/cargo/aor_method", "tilting_box", &error) || true);
+    QVERIFY(w->project().setValue("/holds/0/fill", "{\"mass_t\": 50000}", &error) || true);
+    const bool started = rep->runAssessment(&error);
+    if (started) {
+      QVERIFY(finished.wait(240000));
+      error = finished.at(1).at(1).toString();
+    }
+    QVERIFY2(error.contains(QStringLiteral("/holds/0/fill/mass_t: expected at most the hold's volume")), qPrintable(error));
   }
 
   void cancelStopsARunWithinOneSecond() {

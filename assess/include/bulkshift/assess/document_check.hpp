@@ -16,9 +16,10 @@ enum class DocumentKind {
   Tilt,     ///< bulkshift.case/1 with a "tilt" object (bulkshift tilt)
   Roll,     ///< bulkshift.roll/1 (bulkshift roll)
   Vessel,   ///< a vessel file: "hull" and "length_m", no schema (bulkshift hydrostatics)
+  Condition,///< bulkshift.condition/1, a loading condition (bulkshift assess)
   Unknown,
 };
-const char* toString(DocumentKind k);  ///< "pour", "tilt", "roll", "vessel", "unknown"
+const char* toString(DocumentKind k);  ///< "pour", "tilt", "roll", "vessel", "condition", "unknown"
 
 /// By the "schema" key and the top-level keys only; never throws.
 DocumentKind documentKind(const nlohmann::json& doc);
