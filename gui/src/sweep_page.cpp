@@ -241,6 +241,10 @@ void SweepPage::showSweep(const nlohmann::json& sweep, const QString& dir) {
   };
   load(m_response, QStringLiteral("response_frozen.svg"), tr("Frozen cargo: not in this sweep."));
   load(m_responseGranular, QStringLiteral("response_granular.svg"), tr("Granular cargo: not in this sweep."));
+  // only the cargo models the sweep has (both views while there is none)
+  const bool any = !m_response->isEmpty() || !m_responseGranular->isEmpty();
+  m_response->setVisible(!any || !m_response->isEmpty());
+  m_responseGranular->setVisible(!any || !m_responseGranular->isEmpty());
   load(m_criticalPlot, QStringLiteral("critical_amplitude.svg"),
        tr("A_crit(w): tick \"critical amplitude\" to search the capsize amplitude at every frequency."));
   m_table->setRowCount(0);
