@@ -1,0 +1,40 @@
+#pragma once
+// Shared by the tilting-test parameter series (tilt_*_series_test.cpp): the quick box of
+// examples/quick-tilt.json with coarse 2 deg steps while the bed is quiet, three seeds.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "bulkshift/assess/tilt.hpp"
+#include "bulkshift/core/vec.hpp"
+
+namespace series {
+
+inline std::string sourceDir() {
+  const char* s = std::getenv("BULKSHIFT_SOURCE_DIR");
+  return s ? s : ".";
+}
+
+inline bulkshift::assess::TiltResult run(std::vector<std::string> sets, const std::string& file = "examples/quick-tilt.json") {
+  sets.push_back("/tilt/coarse_step_deg=2");
+  auto req = bulkshift::assess::loadTiltCase(sourceDir() + "/" + file, sets);
+  bulkshift::assess::NullProgress p;
+  bulkshift::assess::CancelToken c;
+  return bulkshift::assess::runTilt(req, p, c);
+}
+
+/// The seed-mean repose angle in degrees; fails the test when a seed found none.
+inline double meanRepose(const bulkshift::assess::TiltResult& r, const std::string& what) {
+  std::printf("%s: repose %.2f deg (std %.2f), heap %.2f deg; per seed:", what.c_str(),
+              r.repose.mean * bulkshift::core::kRadToDeg, r.repose.stdev * bulkshift::core::kRadToDeg,
+              r.heapFormation.mean * bulkshift::core::kRadToDeg);
+  for (const auto& v : r.repose.perSeed) std::printf(" %.2f", v ? *v * bulkshift::core::kRadToDeg : -1.0);
+  std::printf("\n");
+  EXPECT_EQ(r.repose.count, static_cast<int>(r.seeds.size())) << what;
+  return r.repose.mean * bulkshift::core::kRadToDeg;
+}
+
+}  // namespace series
