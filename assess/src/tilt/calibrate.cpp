@@ -145,6 +145,16 @@ class Search {
       bestScore_ = sc;
       r_.best = r_.evaluations.size() - 1;
       bestTest_ = std::move(tr);
+      r_.material = req_.tilt.base.world.materials.at(0);
+      for (std::size_t i = 0; i < x.size(); ++i) setCalibrationParameter(r_.material, req_.vary[i].parameter, x[i]);
+    }
+    // An interrupted search keeps what it had: calibration.json after every evaluation.
+    if (!req_.outDir.empty()) {
+      fs::create_directories(req_.outDir);
+      nlohmann::json j = r_.toJson();
+      j["complete"] = false;
+      j["status"] = "running: " + std::to_string(r_.evaluations.size()) + " evaluation(s) so far";
+      core::writeFileAtomic((fs::path(req_.outDir) / "calibration.json").string(), j.dump(2) + "\n");
     }
     return r_.evaluations.back();
   }
