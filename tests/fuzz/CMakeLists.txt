@@ -1,0 +1,24 @@
+# libFuzzer targets, one per input reader (issue 7; docs/robustness.md). Added from
+# tests/CMakeLists.txt; does nothing unless BULKSHIFT_FUZZ is ON; needs clang (libFuzzer). The whole
+# build should carry -fsanitize=fuzzer-no-link,address,undefined so that the libraries are
+# instrumented for coverage: scripts/fuzz.sh configures build-fuzz that way and builds only
+# these targets (fuzz_material, fuzz_case, fuzz_tilt, fuzz_vessel, fuzz_roll,
+# fuzz_condition, fuzz_rules, fuzz_checkpoint). Seed corpora: tests/fuzz/corpus/<reader>/.
+option(BULKSHIFT_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz.sh)" OFF)
+if(NOT BULKSHIFT_FUZZ)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "BULKSHIFT_FUZZ needs clang (libFuzzer); configure with -DCMAKE_CXX_COMPILER=clang++ (scripts/fuzz.sh)")
+endif()
+
+set(BULKSHIFT_FUZZ_READERS material case tilt vessel roll condition rules checkpoint)
+add_custom_target(fuzz_all)
+foreach(r ${BULKSHIFT_FUZZ_READERS})
+  add_executable(fuzz_${r} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${r}.cpp)
+  target_link_libraries(fuzz_${r} PRIVATE bulkshift_assess bulkshift_flags)
+  target_compile_definitions(fuzz_${r} PRIVATE BULKSHIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(fuzz_${r} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+  target_link_options(fuzz_${r} PRIVATE -fsanitize=fuzzer,address,undefined)
+  add_dependencies(fuzz_all fuzz_${r})
+endforeach()
