@@ -96,11 +96,13 @@ SvgView::SvgView(QWidget* parent) : QWidget(parent) { setMinimumSize(240, 160); 
 void SvgView::setSvg(const std::string& svg) {
   m_renderer.load(QByteArray::fromStdString(svg));
   m_message.clear();
+  m_cache = QPixmap();
   update();
 }
 void SvgView::setMessage(const QString& text) {
   m_renderer.load(QByteArray());
   m_message = text;
+  m_cache = QPixmap();
   update();
 }
 
@@ -112,12 +114,21 @@ void SvgView::paintEvent(QPaintEvent*) {
     p.drawText(rect().adjusted(10, 10, -10, -10), Qt::AlignCenter | Qt::TextWordWrap, m_message);
     return;
   }
-  QSizeF s = m_renderer.defaultSize();
-  if (s.isEmpty()) s = QSizeF(4, 3);
-  s.scale(size(), Qt::KeepAspectRatio);
-  const QRectF target((width() - s.width()) / 2, (height() - s.height()) / 2, s.width(), s.height());
-  p.setRenderHint(QPainter::Antialiasing);
-  m_renderer.render(&p, target);
+  const qreal dpr = devicePixelRatioF();
+  if (m_cache.isNull() || m_cache.size() != size() * dpr) {
+    // drawn once per SVG and size; repaints (e.g. while a run goes on) only blit it
+    m_cache = QPixmap(size() * dpr);
+    m_cache.setDevicePixelRatio(dpr);
+    m_cache.fill(Qt::white);
+    QPainter c(&m_cache);
+    QSizeF s = m_renderer.defaultSize();
+    if (s.isEmpty()) s = QSizeF(4, 3);
+    s.scale(size(), Qt::KeepAspectRatio);
+    const QRectF target((width() - s.width()) / 2, (height() - s.height()) / 2, s.width(), s.height());
+    c.setRenderHint(QPainter::Antialiasing);
+    m_renderer.render(&c, target);
+  }
+  p.drawPixmap(0, 0, m_cache);
 }
 
 // ---- HullView ----------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 // The custom views: the particles in the tilting box (QPainter), a plot or picture drawn
 // from an SVG string (QtSvg, the same SVG the reports carry), and the hull section with
 // its waterline and hold (QPainter).
+#include <QPixmap>
 #include <QSvgRenderer>
 #include <QWidget>
 
@@ -59,6 +60,7 @@ class SvgView final : public QWidget {
  private:
   QSvgRenderer m_renderer;
   QString m_message;
+  QPixmap m_cache;  ///< the SVG drawn at the widget's size (repaints only blit it)
 };
 
 /// The hull section heeled by phi about O = (0, draft), the calm waterline, the hold and its
