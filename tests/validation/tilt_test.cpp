@@ -48,10 +48,11 @@ void print(const char* what, const assess::TiltResult& r) {
 }  // namespace
 
 // Issue 3 asks for an angle of repose below 5 degrees with frictionless discs. Measured on
-// this box: 10.5-12 deg (docs/tilting-test.md, "Frictionless discs"). Frictionless random
-// packings have an internal friction angle of about 5.7 deg (mu = 0.1), and a full box fails
-// by a wedge sliding out over the rim that must be a few grains thick, which adds about
-// atan(3 d / L) (5.7 deg here, L = 30 d). Kept here, disabled, as the open item.
+// this box: 10.5-12 deg (docs/tilting-test.md, "Frictionless discs"); in a box twice as long
+// (60 d) with a wider size spread (2-4 mm), 10.25 and 11.5 deg, surface after failure 8.8
+// and 10.4 deg: the length is not the cause. Frictionless random packings have an internal
+// friction angle of about 5.7 deg (mu = 0.1) in steady flow and more at the peak of a dense,
+// poured packing. Kept here, disabled, as the open item.
 TEST(TiltValidation, DISABLED_FrictionlessDiscsReposeBelowFiveDegrees) {
   auto req = quickCase({kFrictionless, "/contact/rolling=none", "/particles/inertia=disc"});
   const auto r = run(req);
