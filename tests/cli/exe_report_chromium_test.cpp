@@ -68,7 +68,8 @@ TEST(ExeReportChromium, HtmlReportRendersWithoutErrors) {
   std::istringstream lines(log);
   for (std::string line; std::getline(lines, line);) {
     EXPECT_EQ(line.find("Uncaught"), std::string::npos) << line;
-    EXPECT_EQ(line.find(":CONSOLE("), std::string::npos) << line;
+    // any console message, e.g. [..:INFO:CONSOLE:1] "Uncaught ReferenceError: ..." (Debian's chromium 12x)
+    EXPECT_EQ(line.find(":CONSOLE"), std::string::npos) << line;
     EXPECT_EQ(line.find("ERR_FILE_NOT_FOUND"), std::string::npos) << line;
     EXPECT_EQ(line.find("Not allowed to load local resource"), std::string::npos) << line;
   }
