@@ -9,15 +9,4 @@
 
 #include "tilt_series_util.hpp"
 
-TEST(TiltSeries, ReposeRisesWithFriction) {
-  const double mus[] = {0.25, 0.5, 1.0};
-  double last = -1.0;
-  for (double mu : mus) {
-    const auto r = series::run({"/material/friction=" + std::to_string(mu)});
-    const double mean = series::meanRepose(r, "mu = " + std::to_string(mu));
-    if (last >= 0.0) {
-      EXPECT_GE(mean, last + 0.5) << "mu = " << mu;
-    }
-    last = mean;
-  }
-}
+TEST(TiltSeries, ReposeRisesWithFriction) { series::expectReposeRises("/material/friction", {0.25, 0.5, 1.0}); }

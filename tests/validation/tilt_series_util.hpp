@@ -37,4 +37,18 @@ inline double meanRepose(const bulkshift::assess::TiltResult& r, const std::stri
   return r.repose.mean * bulkshift::core::kRadToDeg;
 }
 
+/// Runs the quick box at each value of the material field `pointer` and expects the mean
+/// repose angle to rise by at least one tilt step (0.5 deg) from each value to the next.
+inline void expectReposeRises(const std::string& pointer, const std::vector<double>& values) {
+  double last = -1.0;
+  for (double v : values) {
+    const std::string what = pointer + " = " + std::to_string(v);
+    const double mean = meanRepose(run({pointer + "=" + std::to_string(v)}), what);
+    if (last >= 0.0) {
+      EXPECT_GE(mean, last + 0.5) << what;
+    }
+    last = mean;
+  }
+}
+
 }  // namespace series
