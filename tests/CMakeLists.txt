@@ -15,7 +15,11 @@ endforeach()
 file(GLOB VALIDATION CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*_test.cpp)
 foreach(f ${VALIDATION})
   get_filename_component(n ${f} NAME_WE)
-  bulkshift_test(validation_${n} validation ${f})
+  if(n MATCHES "_size_test$")
+    bulkshift_test(validation_${n} slow ${f})
+  else()
+    bulkshift_test(validation_${n} validation ${f})
+  endif()
 endforeach()
 # rules/: the rule engine, catalogue and report renderers, linked against rules alone (the
 # layer has no assess); label unit unless the file name ends in _validation_test.
