@@ -1,0 +1,101 @@
+#pragma once
+// Shared by the per-command subprocess tests (exe_*_test.cpp): run the built `bulkshift`
+// (BULKSHIFT_EXE) in a fresh folder per test, with a timeout and optionally a SIGINT after
+// a delay, and collect its exit code, stdout and stderr.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace exe {
+
+namespace fs = std::filesystem;
+
+inline const std::string kExe = BULKSHIFT_EXE;
+inline const std::string kSource = BULKSHIFT_SOURCE_DIR;
+
+struct Outcome {
+  int code = -1;  ///< exit code; 128 + signal when killed by one
+  std::string out, err;
+  std::string firstErr() const { return err.substr(0, err.find('\n')); }
+};
+
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Sandbox {
+ public:
+  /// A folder <tmp>/bulkshift_<tag>_<pid>_<suite>_<test>, removed at the end.
+  explicit Sandbox(const std::string& tag) {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    m_dir = fs::temp_directory_path() /
+            ("bulkshift_" + tag + "_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
+    fs::remove_all(m_dir);
+    fs::create_directories(m_dir);
+  }
+  ~Sandbox() { fs::remove_all(m_dir); }
+  Sandbox(const Sandbox&) = delete;
+  Sandbox& operator=(const Sandbox&) = delete;
+  const fs::path& dir() const { return m_dir; }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(m_dir / name) << text;
+    return name;
+  }
+  /// Runs `bulkshift ARGS` in the folder; SIGINT after signalAfter s (if >= 0), SIGKILL
+  /// after timeout s.
+  Outcome run(const std::vector<std::string>& args, double signalAfter = -1.0, double timeout = 300.0) const {
+    const fs::path outFile = m_dir / ".stdout", errFile = m_dir / ".stderr";
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      if (::chdir(m_dir.c_str()) != 0) ::_exit(127);
+      const int o = ::open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(o, 1);
+      ::dup2(e, 2);
+      std::vector<char*> argv;
+      argv.push_back(const_cast<char*>(kExe.c_str()));
+      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      ::execv(kExe.c_str(), argv.data());
+      ::_exit(127);
+    }
+    Outcome r;
+    if (pid < 0) return r;
+    int status = 0;
+    const auto start = std::chrono::steady_clock::now();
+    bool signalled = false;
+    for (;;) {
+      if (::waitpid(pid, &status, WNOHANG) == pid) break;
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (signalAfter >= 0.0 && !signalled && t >= signalAfter) {
+        ::kill(pid, SIGINT);
+        signalled = true;
+      }
+      if (t > timeout) ::kill(pid, SIGKILL);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
+    r.out = slurp(outFile);
+    r.err = slurp(errFile);
+    return r;
+  }
+
+ private:
+  fs::path m_dir;
+};
+
+}  // namespace exe
