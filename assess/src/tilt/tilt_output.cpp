@@ -11,6 +11,7 @@
 #include "bulkshift/core/checkpoint.hpp"
 #include "bulkshift/core/vec.hpp"
 #include "bulkshift/rules/svg_plot.hpp"
+#include "bulkshift/assess/tilt_session.hpp"
 #include "tilt_internal.hpp"
 
 namespace bulkshift::assess {
@@ -42,7 +43,6 @@ std::string fmt(double x, const char* f = "%.6g") {
   return b;
 }
 
-const char* kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
 
 std::string snapshotSvg(const TiltResult& r, const TiltSeedResult& s, const TiltSnapshot& snap, const std::string& title) {
   // Box frame -> world (tilted by the snapshot's angle about the pivot) -> SVG.
@@ -248,35 +248,9 @@ void writeTiltOutputs(const TiltResult& r, const std::string& dir) {
       core::writeFileAtomic((d / ("snapshot_repose_seed" + std::to_string(s.seed) + ".svg")).string(),
                             snapshotSvg(r, s, *s.reposeSnapshot, snapTitle("Bulk sliding (angle of repose)", *s.reposeSnapshot)));
   }
-  // CoM displacement against the tilt angle, all seeds (the seed paper's Fig. 2).
-  svg::LinePlot plot;
-  plot.title = "Centre-of-mass displacement in the box frame against tilt (" + protocolName(r.protocol.kind) +
-               (r.protocol.kind == TiltProtocolKind::Continuous
-                    ? ", " + fmt(r.protocol.rate * kRadToDeg, "%g") + " deg/s)"
-                    : ", step " + fmt(r.protocol.stepAngle * kRadToDeg, "%g") + " deg)");
-  plot.xLabel = "tilt angle (deg)";
-  plot.yLabel = "CoM displacement (mm)";
-  for (std::size_t k = 0; k < r.seeds.size(); ++k) {
-    const auto& s = r.seeds[k];
-    svg::Series a, n;
-    a.label = "downhill, along the base, seed " + std::to_string(s.seed);
-    n.label = "normal to the base, seed " + std::to_string(s.seed);
-    a.color = n.color = kColors[k % 8];
-    n.dashed = true;
-    for (const auto& t : s.curve) {
-      a.x.push_back(t.angle * kRadToDeg);
-      n.x.push_back(t.angle * kRadToDeg);
-      a.y.push_back(-t.comAlong * 1e3);
-      n.y.push_back(t.comNormal * 1e3);
-    }
-    plot.series.push_back(std::move(a));
-    plot.series.push_back(std::move(n));
-  }
-  if (r.heapFormation.count)
-    plot.markers.push_back({r.heapFormation.mean * kRadToDeg, "heap formation " + fmt(r.heapFormation.mean * kRadToDeg, "%.1f"),
-                            "#2ca02c"});
-  if (r.repose.count)
-    plot.markers.push_back({r.repose.mean * kRadToDeg, "repose " + fmt(r.repose.mean * kRadToDeg, "%.1f"), "#d62728"});
+  // CoM displacement against the tilt angle, all seeds (the seed paper's Fig. 2): the same
+  // plot the GUI shows (tilt_session.hpp).
+  const svg::LinePlot plot = tiltComPlot(r);
   core::writeFileAtomic((d / "com.svg").string(), plot.render());
 }
 
