@@ -2,6 +2,8 @@
 // 2 bad input or usage, 130 cancelled) and the exact error lines.
 #include <gtest/gtest.h>
 
+#include "exe_util.hpp"
+
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -19,81 +21,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kExe = BULKSHIFT_EXE;
-const std::string kSource = BULKSHIFT_SOURCE_DIR;
+using exe::kExe;
+using exe::kSource;
+using exe::Outcome;
+using exe::slurp;
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-  /// The first line of stderr.
-  std::string firstErr() const { return err.substr(0, err.find('\n')); }
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-class Sandbox {
+/// A fresh folder per test (exe_util.hpp).
+class Sandbox : public exe::Sandbox {
  public:
-  Sandbox() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    m_dir = fs::temp_directory_path() /
-            ("bulkshift_cli_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
-  }
-  ~Sandbox() { fs::remove_all(m_dir); }
-  const fs::path& dir() const { return m_dir; }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(m_dir / name) << text;
-    return name;
-  }
-
-  /// Runs bulkshift with `args` in the sandbox folder; sends SIGINT after `signalAfter` s
-  /// (if >= 0), and a timeout kill after 300 s.
-  Outcome run(const std::vector<std::string>& args, double signalAfter = -1.0) const {
-    const fs::path outFile = m_dir / ".stdout", errFile = m_dir / ".stderr";
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      if (::chdir(m_dir.c_str()) != 0) ::_exit(127);
-      const int o = ::open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int e = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      ::dup2(o, 1);
-      ::dup2(e, 2);
-      std::vector<char*> argv;
-      argv.push_back(const_cast<char*>(kExe.c_str()));
-      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      ::execv(kExe.c_str(), argv.data());
-      ::_exit(127);
-    }
-    Outcome r;
-    if (pid < 0) return r;
-    int status = 0;
-    const auto start = std::chrono::steady_clock::now();
-    bool signalled = false;
-    for (;;) {
-      const pid_t w = ::waitpid(pid, &status, WNOHANG);
-      if (w == pid) break;
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (signalAfter >= 0.0 && !signalled && t >= signalAfter) {
-        ::kill(pid, SIGINT);
-        signalled = true;
-      }
-      if (t > 300.0) ::kill(pid, SIGKILL);
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
-    r.out = slurp(outFile);
-    r.err = slurp(errFile);
-    return r;
-  }
-
- private:
-  fs::path m_dir;
+  Sandbox() : exe::Sandbox("cli") {}
 };
 
 // A command line that must fail with exit 2, this first error line and nothing on stdout.

@@ -7,6 +7,8 @@
 // tests/bad_inputs/generate.py (committed; the script documents each one).
 #include <gtest/gtest.h>
 
+#include "exe_util.hpp"
+
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -24,64 +26,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kExe = BULKSHIFT_EXE;
-const std::string kSource = BULKSHIFT_SOURCE_DIR;
+using exe::kExe;
+using exe::kSource;
 const std::string kInputs = kSource + "/tests/bad_inputs";
 
 /// Seconds a rejected input may take: every one of them is refused before any simulation
 /// (they take well under a second; the margin is for a sanitizer build on a busy machine).
 constexpr double kTimeoutS = 60.0;
 
-struct Outcome {
-  int code = -1;
-  bool timedOut = false;
-  double seconds = 0.0;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using exe::Outcome;
+using exe::slurp;
 
 /// Runs bulkshift with `args` in `dir`, killing it after kTimeoutS.
-Outcome run(const fs::path& dir, const std::vector<std::string>& args) {
-  const fs::path outFile = dir / ".stdout", errFile = dir / ".stderr";
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(127);
-    const int o = ::open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(o, 1);
-    ::dup2(e, 2);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(kExe.c_str()));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(kExe.c_str(), argv.data());
-    ::_exit(127);
-  }
-  Outcome r;
-  if (pid < 0) return r;
-  int status = 0;
-  for (;;) {
-    if (::waitpid(pid, &status, WNOHANG) == pid) break;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (r.seconds > kTimeoutS && !r.timedOut) {
-      ::kill(pid, SIGKILL);
-      r.timedOut = true;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
-  r.out = slurp(outFile);
-  r.err = slurp(errFile);
-  return r;
-}
+Outcome run(const fs::path& dir, const std::vector<std::string>& args) { return exe::run(dir, args, -1.0, kTimeoutS); }
 
 /// One entry of the catalogue. In `args`, "{IN}" is replaced by the absolute path of
 /// tests/bad_inputs/<input>, "{OUT}" by the --out folder (inside the sandbox), "{BIG}" by a

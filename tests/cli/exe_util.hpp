@@ -26,6 +26,8 @@ inline const std::string kSource = BULKSHIFT_SOURCE_DIR;
 
 struct Outcome {
   int code = -1;  ///< exit code; 128 + signal when killed by one
+  bool timedOut = false;  ///< killed after the timeout
+  double seconds = 0.0;   ///< wall time
   std::string out, err;
   std::string firstErr() const { return err.substr(0, err.find('\n')); }
 };
@@ -35,6 +37,50 @@ inline std::string slurp(const fs::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+/// Runs `bulkshift ARGS` in `dir` (stdout and stderr to dir/.stdout, dir/.stderr): SIGINT
+/// after signalAfter s (if >= 0), SIGKILL after timeout s.
+inline Outcome run(const fs::path& dir, const std::vector<std::string>& args, double signalAfter = -1.0,
+                   double timeout = 300.0) {
+  const fs::path outFile = dir / ".stdout", errFile = dir / ".stderr";
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) ::_exit(127);
+    const int o = ::open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(o, 1);
+    ::dup2(e, 2);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(kExe.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(kExe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  Outcome r;
+  if (pid < 0) return r;
+  int status = 0;
+  bool signalled = false;
+  for (;;) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) break;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (signalAfter >= 0.0 && !signalled && r.seconds >= signalAfter) {
+      ::kill(pid, SIGINT);
+      signalled = true;
+    }
+    if (r.seconds > timeout && !r.timedOut) {
+      ::kill(pid, SIGKILL);
+      r.timedOut = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
+  r.out = slurp(outFile);
+  r.err = slurp(errFile);
+  return r;
 }
 
 class Sandbox {
@@ -55,47 +101,15 @@ class Sandbox {
     std::ofstream(m_dir / name) << text;
     return name;
   }
-  /// Runs `bulkshift ARGS` in the folder; SIGINT after signalAfter s (if >= 0), SIGKILL
-  /// after timeout s.
-  Outcome run(const std::vector<std::string>& args, double signalAfter = -1.0, double timeout = 300.0) const {
-    const fs::path outFile = m_dir / ".stdout", errFile = m_dir / ".stderr";
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      if (::chdir(m_dir.c_str()) != 0) ::_exit(127);
-      const int o = ::open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int e = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      ::dup2(o, 1);
-      ::dup2(e, 2);
-      std::vector<char*> argv;
-      argv.push_back(const_cast<char*>(kExe.c_str()));
-      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      ::execv(kExe.c_str(), argv.data());
-      ::_exit(127);
-    }
-    Outcome r;
-    if (pid < 0) return r;
-    int status = 0;
-    const auto start = std::chrono::steady_clock::now();
-    bool signalled = false;
-    for (;;) {
-      if (::waitpid(pid, &status, WNOHANG) == pid) break;
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (signalAfter >= 0.0 && !signalled && t >= signalAfter) {
-        ::kill(pid, SIGINT);
-        signalled = true;
-      }
-      if (t > timeout) ::kill(pid, SIGKILL);
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
-    r.out = slurp(outFile);
-    r.err = slurp(errFile);
-    return r;
-  }
+  /// Runs `bulkshift ARGS` in the folder (exe::run).
+  Outcome run(const std::vector<std::string>& args, double signalAfter = -1.0, double timeout = 300.0) const;
 
  private:
   fs::path m_dir;
 };
+
+inline Outcome Sandbox::run(const std::vector<std::string>& args, double signalAfter, double timeout) const {
+  return exe::run(m_dir, args, signalAfter, timeout);
+}
 
 }  // namespace exe
