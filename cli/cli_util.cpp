@@ -141,5 +141,12 @@ assess::TiltOverrides tiltOverrides(const boost::program_options::variables_map&
   return o;
 }
 
+std::string deg(double rad, const char* f) {
+  if (!std::isfinite(rad)) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, f, rad * core::kRadToDeg);
+  return b;
+}
+
 }  // namespace bulkshift::cli
 

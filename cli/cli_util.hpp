@@ -64,4 +64,7 @@ CaseArgs caseArgs(const boost::program_options::variables_map& vm);
 void addTiltOverrideOptions(boost::program_options::options_description& d);
 assess::TiltOverrides tiltOverrides(const boost::program_options::variables_map& vm);
 
+/// An angle in radians printed in degrees with `f` ("-" when not finite), for the tables.
+std::string deg(double rad, const char* f = "%.2f");
+
 }  // namespace bulkshift::cli

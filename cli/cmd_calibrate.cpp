@@ -64,12 +64,6 @@ void defaultBounds(assess::CalibrationVariable& v) {
   }
 }
 
-std::string deg(double rad, const char* f = "%.2f") {
-  if (!std::isfinite(rad)) return "-";
-  char b[32];
-  std::snprintf(b, sizeof b, f, rad * core::kRadToDeg);
-  return b;
-}
 
 }  // namespace
 

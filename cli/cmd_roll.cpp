@@ -33,14 +33,6 @@ void defineRoll(CommandOptions& opts) {
   opts.positional.add("case", 1);
 }
 
-namespace {
-std::string deg(double rad, const char* f = "%.2f") {
-  if (!std::isfinite(rad)) return "-";
-  char b[32];
-  std::snprintf(b, sizeof b, f, rad * core::kRadToDeg);
-  return b;
-}
-}  // namespace
 
 int runRoll(const po::variables_map& vm) {
   CaseArgs args = caseArgs(vm);

@@ -36,12 +36,6 @@ void defineTilt(CommandOptions& opts) {
 }
 
 namespace {
-std::string deg(double rad, const char* f = "%.2f") {
-  if (!std::isfinite(rad)) return "-";
-  char b[32];
-  std::snprintf(b, sizeof b, f, rad * core::kRadToDeg);
-  return b;
-}
 
 void row(const char* name, const assess::AngleStats& a) {
   char ci[64] = "-";
