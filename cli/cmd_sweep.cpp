@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bulkshift/assess/roll.hpp"
+#include "bulkshift/assess/sweep_grid.hpp"
 #include "cli_util.hpp"
 #include "commands.hpp"
 #include "signals.hpp"
@@ -41,37 +42,6 @@ std::vector<std::string> split(const std::string& s, char sep) {
     a = b + 1;
   }
 }
-double parseNum(const std::string& opt, const std::string& text) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(v))
-    throw UsageError("--" + opt + ": expected a number, got \"" + text + "\"");
-  return v;
-}
-std::vector<double> parseGrid(const std::string& opt, const std::string& text, bool allowZero) {
-  std::vector<double> v;
-  const auto range = split(text, ':');
-  if (range.size() == 3) {
-    const double lo = parseNum(opt, range[0]), hi = parseNum(opt, range[1]), st = parseNum(opt, range[2]);
-    if (!(st > 0) || hi < lo) throw UsageError("--" + opt + ": expected LO:HI:STEP with HI >= LO and STEP > 0, got \"" + text + "\"");
-    const int n = static_cast<int>(std::floor((hi - lo) / st + 1e-9));
-    if (n > 100000) throw UsageError("--" + opt + ": more than 100000 values in \"" + text + "\"");
-    for (int k = 0; k <= n; ++k) v.push_back(lo + k * st);
-  } else if (range.size() == 1) {
-    for (const auto& s : split(text, ',')) v.push_back(parseNum(opt, s));
-  } else {
-    throw UsageError("--" + opt + ": expected LO:HI:STEP or a list V,V,..., got \"" + text + "\"");
-  }
-  for (double x : v)
-    if (!(x > 0 || (allowZero && x == 0)))
-      throw UsageError("--" + opt + ": expected numbers " + (allowZero ? ">= 0" : "> 0") + ", got \"" + text + "\"");
-  return v;
-}
 }  // namespace
 
 int runSweep(const po::variables_map& vm) {
@@ -80,8 +50,8 @@ int runSweep(const po::variables_map& vm) {
   req.casePath = args.casePath;
   req.sets = args.sets;
   req.outDir = args.outDir;
-  req.omegas = parseGrid("omega", vm["omega"].as<std::string>(), false);
-  req.amplitudes = parseGrid("amplitude", vm["amplitude"].as<std::string>(), true);
+  req.omegas = assess::parseSweepGrid("omega", vm["omega"].as<std::string>(), false);
+  req.amplitudes = assess::parseSweepGrid("amplitude", vm["amplitude"].as<std::string>(), true);
   req.cargoes.clear();
   for (const auto& c : split(vm["cargo"].as<std::string>(), ',')) {
     if (c == "frozen") req.cargoes.push_back(assess::CargoMode::Frozen);
