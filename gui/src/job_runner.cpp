@@ -51,18 +51,21 @@ QFuture<TiltOutcome> startTilt(assess::TiltRequest req, assess::CancelToken toke
   });
 }
 
-QFuture<RollOutcome> startRoll(assess::RollRequest req, assess::CancelToken token) {
-  return QtConcurrent::run([req = std::move(req), token](QPromise<RollOutcome>& promise) {
+namespace {
+/// A service run off the GUI thread: its result, "cancelled", or its error text.
+template <class Outcome, class Request, class Run>
+QFuture<Outcome> startService(Request req, assess::CancelToken token, Run run) {
+  return QtConcurrent::run([req = std::move(req), token, run](QPromise<Outcome>& promise) {
     promise.setProgressRange(0, 1000);
-    PromiseProgress<RollOutcome> progress(promise, token);
+    PromiseProgress<Outcome> progress(promise, token);
     try {
-      RollOutcome o;
-      o.value = assess::runRoll(req, progress, token);
+      Outcome o;
+      o.value = run(req, progress, token);
       o.hasValue = true;
       o.final = true;
       promise.addResult(std::move(o));
     } catch (const assess::Cancelled&) {
-      RollOutcome o;
+      Outcome o;
       o.cancelled = true;
       o.final = true;
       promise.addResult(std::move(o));
@@ -72,6 +75,12 @@ QFuture<RollOutcome> startRoll(assess::RollRequest req, assess::CancelToken toke
       fail(promise, QStringLiteral("the run failed: ") + QString::fromStdString(e.what()));
     }
   });
+}
+}  // namespace
+
+QFuture<RollOutcome> startRoll(assess::RollRequest req, assess::CancelToken token) {
+  return startService<RollOutcome>(std::move(req), std::move(token),
+                                   [](const auto& q, auto& p, const auto& t) { return assess::runRoll(q, p, t); });
 }
 
 TiltLive::TiltLive(QObject* context, SampleFn onSample, FrameFn onFrame)
@@ -140,26 +149,8 @@ QFuture<AssessOutcome> startAssessment(assess::AssessmentRequest req, assess::Ca
 }
 
 QFuture<SweepOutcome> startSweep(assess::SweepRequest req, assess::CancelToken token) {
-  return QtConcurrent::run([req = std::move(req), token](QPromise<SweepOutcome>& promise) {
-    promise.setProgressRange(0, 1000);
-    PromiseProgress<SweepOutcome> progress(promise, token);
-    try {
-      SweepOutcome o;
-      o.value = assess::runSweep(req, progress, token);
-      o.hasValue = true;
-      o.final = true;
-      promise.addResult(std::move(o));
-    } catch (const assess::Cancelled&) {
-      SweepOutcome o;
-      o.cancelled = true;
-      o.final = true;
-      promise.addResult(std::move(o));
-    } catch (const core::InputError& e) {
-      fail(promise, QString::fromStdString(e.diagnostics().str()));
-    } catch (const std::exception& e) {
-      fail(promise, QStringLiteral("the run failed: ") + QString::fromStdString(e.what()));
-    }
-  });
+  return startService<SweepOutcome>(std::move(req), std::move(token),
+                                    [](const auto& q, auto& p, const auto& t) { return assess::runSweep(q, p, t); });
 }
 
 std::optional<double> stageAngle(const QString& stage) {
