@@ -277,19 +277,12 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
   out.energyInput = input0;
   out.minEnergyMargin = limit > 0 ? std::numeric_limits<double>::infinity() : kNaN;
   std::uint64_t first = 1;  // the first step to do
+  // What the loop carries from step to step (RollCheckpoint::loop(), the same order).
+  auto loopVars = [&] {
+    return std::tie(t, phi, w, a, mWave, mDamp, mRest, cargoMoment, waveWork, waveGross, dampDiss, couplingWork);
+  };
   if (resuming) {
-    t = ckpt->t;
-    phi = ckpt->phi;
-    w = ckpt->w;
-    a = ckpt->a;
-    mWave = ckpt->waveMoment;
-    mDamp = ckpt->dampingMoment;
-    mRest = ckpt->restoringMoment;
-    cargoMoment = ckpt->cargoMoment;
-    waveWork = ckpt->waveWork;
-    waveGross = ckpt->waveGross;
-    dampDiss = ckpt->dampingDissipation;
-    couplingWork = ckpt->couplingWork;
+    loopVars() = ckpt->loop();
     out = ckpt->series;
     first = ckpt->step + 1;
   }
@@ -426,18 +419,7 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
           RollCheckpoint& c = *ckpt;
           c.valid = true;
           c.step = n;
-          c.t = t;
-          c.phi = phi;
-          c.w = w;
-          c.a = a;
-          c.waveMoment = mWave;
-          c.dampingMoment = mDamp;
-          c.restoringMoment = mRest;
-          c.cargoMoment = cargoMoment;
-          c.waveWork = waveWork;
-          c.waveGross = waveGross;
-          c.dampingDissipation = dampDiss;
-          c.couplingWork = couplingWork;
+          c.loop() = loopVars();
           c.e0Kinetic = e0.kinetic;
           c.e0Potential = e0.potential;
           c.e0Elastic = e0.elastic;

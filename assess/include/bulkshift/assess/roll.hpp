@@ -22,6 +22,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -217,6 +218,11 @@ struct RollCheckpoint {
   double e0Kinetic = 0, e0Potential = 0, e0Elastic = 0, e0Dissipated = 0;  ///< the DEM energies at the start
   core::ContainerPose pose;  ///< the hold's pose of the last step's inputs
   RollSeries series;         ///< recorded so far
+  /// The integrator's loop variables, in one order for saving, restoring and serialising.
+  auto loop() {
+    return std::tie(t, phi, w, a, waveMoment, dampingMoment, restoringMoment, cargoMoment, waveWork, waveGross,
+                    dampingDissipation, couplingWork);
+  }
 };
 
 /// Integrates eq. (2) by velocity Verlet (the DEM's scheme), the velocity-dependent terms
