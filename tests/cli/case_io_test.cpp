@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "bulkshift/assess/case_io.hpp"
+#include "bulkshift/assess/thread_env.hpp"
 #include "bulkshift/assess/output_dir.hpp"
 #include "bulkshift/core/container.hpp"
 #include "bulkshift/core/material.hpp"
@@ -588,4 +589,18 @@ TEST(OutputDir, RemovesOnlyTheTemporariesOfProcessesThatAreGone) {
   EXPECT_TRUE(bulkshift::assess::prepareOutputDir(d / "new" / "deeper").empty());
   EXPECT_TRUE(fs::is_directory(d / "new" / "deeper"));
   fs::remove_all(d);
+}
+
+// The waiting of the OpenMP threads (thread_env.hpp): the long spin only on a machine whose
+// processors were all idle, and never on one processor (nothing to wait for there).
+TEST(ThreadEnv, LongSpinOnlyWhenEveryProcessorIsIdle) {
+  using bulkshift::assess::spinCountFor;
+  EXPECT_EQ(spinCountFor(2.0, 2), 10000);
+  EXPECT_EQ(spinCountFor(1.6, 2), 10000);  // within half a processor: start-up noise
+  EXPECT_EQ(spinCountFor(1.4, 2), 1000);   // another process holds most of a core
+  EXPECT_EQ(spinCountFor(0.0, 2), 1000);
+  EXPECT_EQ(spinCountFor(7.9, 8), 10000);
+  EXPECT_EQ(spinCountFor(6.0, 8), 1000);
+  EXPECT_EQ(spinCountFor(1.0, 1), 1000);
+  EXPECT_EQ(spinCountFor(-1.0, 2), 1000);  // /proc/stat unreadable
 }
