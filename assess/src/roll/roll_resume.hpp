@@ -84,10 +84,9 @@ inline std::string encode(const Data& d) {
     if (d.hasDem) o.str(core::serialize(d.dem));
     const RollCheckpoint& c = d.sim;
     o.u64(c.step);
-    for (double v : {c.t, c.phi, c.w, c.a, c.waveMoment, c.dampingMoment, c.restoringMoment, c.cargoMoment, c.waveWork,
-                     c.waveGross, c.dampingDissipation, c.couplingWork, c.e0Kinetic, c.e0Potential, c.e0Elastic,
-                     c.e0Dissipated, c.pose.angle, c.pose.angularVelocity, c.pose.pivotWorld.x(), c.pose.pivotWorld.y(),
-                     c.pose.velocity.x(), c.pose.velocity.y()})
+    std::apply([&](const auto&... v) { (o.f64(v), ...); }, c.loop());
+    for (double v : {c.e0Kinetic, c.e0Potential, c.e0Elastic, c.e0Dissipated, c.pose.angle, c.pose.angularVelocity,
+                     c.pose.pivotWorld.x(), c.pose.pivotWorld.y(), c.pose.velocity.x(), c.pose.velocity.y()})
       o.f64(v);
   }
   writeSeries(o, d.sim.series);
@@ -119,9 +118,9 @@ inline Data decode(const std::string& body, const std::string& file) {
     c.valid = true;
     c.step = in.u64();
     double px = 0, py = 0, vx = 0, vy = 0;
-    for (double* v : {&c.t, &c.phi, &c.w, &c.a, &c.waveMoment, &c.dampingMoment, &c.restoringMoment, &c.cargoMoment,
-                      &c.waveWork, &c.waveGross, &c.dampingDissipation, &c.couplingWork, &c.e0Kinetic, &c.e0Potential,
-                      &c.e0Elastic, &c.e0Dissipated, &c.pose.angle, &c.pose.angularVelocity, &px, &py, &vx, &vy})
+    std::apply([&](auto&... v) { ((v = in.f64()), ...); }, c.loop());
+    for (double* v : {&c.e0Kinetic, &c.e0Potential, &c.e0Elastic, &c.e0Dissipated, &c.pose.angle,
+                      &c.pose.angularVelocity, &px, &py, &vx, &vy})
       *v = in.f64();
     c.pose.pivotWorld = {px, py};
     c.pose.velocity = {vx, vy};

@@ -218,8 +218,13 @@ struct RollCheckpoint {
   double e0Kinetic = 0, e0Potential = 0, e0Elastic = 0, e0Dissipated = 0;  ///< the DEM energies at the start
   core::ContainerPose pose;  ///< the hold's pose of the last step's inputs
   RollSeries series;         ///< recorded so far
-  /// The integrator's loop variables, in one order for saving and restoring (simulateRoll).
+  /// The integrator's loop variables, in one order for saving, restoring (simulateRoll) and
+  /// serialising (roll_resume.hpp).
   auto loop() {
+    return std::tie(t, phi, w, a, waveMoment, dampingMoment, restoringMoment, cargoMoment, waveWork, waveGross,
+                    dampingDissipation, couplingWork);
+  }
+  auto loop() const {
     return std::tie(t, phi, w, a, waveMoment, dampingMoment, restoringMoment, cargoMoment, waveWork, waveGross,
                     dampingDissipation, couplingWork);
   }
