@@ -117,6 +117,53 @@ TEST(TiltCriteria, NothingFoundOnAStillCurveAndOnlineWaitsForTheSustainRange) {
   EXPECT_TRUE(assess::detectAngles(partial, c, scales(), true).heapFormation.found);
 }
 
+// The continuous window's implied speed: moveDisplacement d / (sampleAngle / rate), in
+// sqrt(g d). Exact arithmetic, so the tolerances are rounding only.
+TEST(TiltCriteria, WarnsWhenTheContinuousWindowIsTooShortForTheMovedTest) {
+  assess::TiltCriteria c;  // moved: 0.5 d in a window; in motion: 0.05 sqrt(g d)
+  c.movedSpeed = 0.0;      // the speed floor off: the moved test is a distance only
+  const double g = 9.81;
+  assess::TiltProtocol p;
+  p.kind = assess::TiltProtocolKind::Continuous;
+  // IMSBC 0.3 deg/s, 0.25 deg windows (0.833 s), 3 mm: 0.5 sqrt(d/g) / 0.833 s = 0.0105 sqrt(g d).
+  p.rate = 0.3 * kDegToRad;
+  p.sampleAngle = 0.25 * kDegToRad;
+  EXPECT_FALSE(assess::windowSpeedWarning(p, c, 0.003, g).has_value());
+  // The seed's hold probe: 30 deg/s, 0.5 deg windows (1/60 s), 5 mm:
+  // 0.5 sqrt(0.005 / 9.81) x 60 = 0.677 sqrt(g d), above 0.05; the shortest window that
+  // avoids it is (0.5 / 0.05) sqrt(d/g) x 30 deg/s = 6.77 deg, the fastest rate for 0.5 deg
+  // windows 0.5 deg / (10 sqrt(d/g) = 0.2258 s) = 2.21 deg/s.
+  p.rate = 30.0 * kDegToRad;
+  p.sampleAngle = 0.5 * kDegToRad;
+  const auto w = assess::windowSpeedWarning(p, c, 0.005, g);
+  ASSERT_TRUE(w.has_value());
+  EXPECT_NE(w->find("/tilt/sample_deg"), std::string::npos) << *w;
+  EXPECT_NE(w->find("0.677 sqrt(g d_mean)"), std::string::npos) << *w;
+  EXPECT_NE(w->find("at least 6.77 deg"), std::string::npos) << *w;
+  EXPECT_NE(w->find("at most 2.21 deg/s"), std::string::npos) << *w;
+  // The boundary: the window of exactly that length is not warned about; 1 % shorter is.
+  p.sampleAngle = 10.0 * std::sqrt(0.005 / g) * p.rate * (1.0 + 1e-9);
+  EXPECT_FALSE(assess::windowSpeedWarning(p, c, 0.005, g).has_value());
+  p.sampleAngle *= 0.99;
+  EXPECT_TRUE(assess::windowSpeedWarning(p, c, 0.005, g).has_value());
+  // The default speed floor: moved above min(0.5 d, 0.05 sqrt(g d) x 1/60 s) = 0.05 sqrt(g d) x
+  // 1/60 s here, which is the in-motion speed: nothing to warn about.
+  p.sampleAngle = 0.5 * kDegToRad;
+  const assess::TiltCriteria f;
+  ASSERT_EQ(f.movedSpeed, 0.05);
+  EXPECT_NEAR(assess::movedThreshold(p, f, 0.005, g), 0.05 * std::sqrt(g * 0.005) / 60.0, 1e-15);
+  EXPECT_FALSE(assess::windowSpeedWarning(p, f, 0.005, g).has_value());
+  // ... and at the IMSBC rate the distance governs (0.05 sqrt(g d) x 0.833 s = 2.4 d > 0.5 d).
+  assess::TiltProtocol slow = p;
+  slow.rate = 0.3 * kDegToRad;
+  slow.sampleAngle = 0.25 * kDegToRad;
+  EXPECT_DOUBLE_EQ(assess::movedThreshold(slow, f, 0.003, g), 0.5 * 0.003);
+  // Step-and-relax: the window includes the hold, never warned, and the floor is not used.
+  p.kind = assess::TiltProtocolKind::StepRelax;
+  EXPECT_FALSE(assess::windowSpeedWarning(p, c, 0.005, g).has_value());
+  EXPECT_DOUBLE_EQ(assess::movedThreshold(p, f, 0.005, g), 0.5 * 0.005);
+}
+
 TEST(TiltStats, StudentTQuantiles) {
   EXPECT_NEAR(assess::studentT(0.95, 1), 12.706, 1e-3);
   EXPECT_NEAR(assess::studentT(0.95, 2), 4.303, 1e-3);

@@ -3,10 +3,11 @@
 // quasi-static limit. The quick box (examples/quick-tilt.json, mu 0.5, mu_r 0.1, two
 // seeds): continuous at 16 deg/s against step-and-relax.
 //
-// Measured (docs/tilting-test.md, "Rate study"): the downhill CoM shift over the 3 deg after
-// the heap-formation angle is 2.2 grain diameters at 16 deg/s and 0.06 d quasi-statically;
-// the angles are 38.0 and 35.5 deg. Tolerances: the fast flow must exceed the quasi-static
-// one by at least one grain diameter (half the measured gap: a qualitative check that cannot
+// Measured (docs/tilting-test.md, "Rate study", default criteria): the downhill CoM shift
+// over the 3 deg after the heap-formation angle is 1.84 grain diameters at 16 deg/s and
+// 0.06 d quasi-statically; the angles are 36.75 and 35.5 deg (2.23 d and 38.0 deg at 16 deg/s
+// with the moved test's speed floor off). Tolerances: the fast flow must exceed the quasi-static
+// one by at least one grain diameter (about half the measured gap: a qualitative check that cannot
 // pass by noise, since the quasi-static flow is a few hundredths of d), and the fast angle
 // of repose must not be below the quasi-static one by more than one step (0.5 deg).
 #include <gtest/gtest.h>

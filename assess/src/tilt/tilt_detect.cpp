@@ -23,6 +23,12 @@ std::string g(double x) {
   return b;
 }
 
+std::string g3(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", x);
+  return b;
+}
+
 /// Regularised incomplete beta I_x(a, b) (continued fraction, Lentz).
 double betaCf(double a, double b, double x) {
   const double tiny = 1e-300;
@@ -116,9 +122,16 @@ double fitSurfaceSlope(const std::vector<double>& x, const std::vector<double>& 
   return std::atan((n * sxy - sx * sy) / den);
 }
 
+namespace {
+std::string speedFloorText(const TiltCriteria& c) {
+  if (!(c.movedSpeed > 0.0)) return "";
+  return " or, in a continuous tilt, more than " + g(c.movedSpeed) + " sqrt(g d_mean) x the window's duration";
+}
+}  // namespace
+
 std::string heapCriterionText(const TiltCriteria& c) {
   return "heap_formation: first window in which the mass that moved more than " + g(c.moveDisplacement) +
-         " d_mean (box frame) is at least " + g(c.heapLayers) +
+         " d_mean (box frame)" + speedFloorText(c) + " is at least " + g(c.heapLayers) +
          " surface layer(s) of the bed (heap_layers x d_mean / H of its mass), sustained over " +
          g(c.sustain * kRadToDeg) + " deg of tilt: mean moved fraction there >= " + g(c.sustainShare) +
          " x that threshold and a downhill CoM shift >= " + g(c.heapComShift) + " d_mean x d_mean / H";
@@ -126,8 +139,44 @@ std::string heapCriterionText(const TiltCriteria& c) {
 
 std::string reposeCriterionText(const TiltCriteria& c) {
   return "bulk_slide: first window in which at least " + g(c.bulkFraction) + " of the bed's mass moved more than " +
-         g(c.moveDisplacement) + " d_mean (box frame) and the CoM moved downhill by at least " + g(c.bulkComShift) +
+         g(c.moveDisplacement) + " d_mean (box frame)" + speedFloorText(c) + " and the CoM moved downhill by at least " +
+         g(c.bulkComShift) +
          " x the bed length; the angle is the box-top angle to the horizontal at the end of that window (IMSBC 2.1.2)";
+}
+
+double movedThreshold(const TiltProtocol& p, const TiltCriteria& c, double dMean, double gravity) {
+  const double d = c.moveDisplacement * dMean;
+  if (!(c.movedSpeed > 0.0) || p.kind != TiltProtocolKind::Continuous || !(p.rate > 0.0) || !(gravity > 0.0))
+    return d;
+  return std::min(d, c.movedSpeed * std::sqrt(gravity * dMean) * p.sampleAngle / p.rate);
+}
+
+TiltCriteria effectiveCriteria(const TiltRequest& req) {
+  TiltCriteria c = req.criteria;
+  if (req.protocol.kind != TiltProtocolKind::Continuous) c.movedSpeed = 0.0;
+  return c;
+}
+
+std::optional<std::string> windowSpeedWarning(const TiltProtocol& p, const TiltCriteria& c, double dMean,
+                                              double gravity) {
+  if (p.kind != TiltProtocolKind::Continuous || !(p.rate > 0.0) || !(p.sampleAngle > 0.0) || !(dMean > 0.0) ||
+      !(gravity > 0.0))
+    return std::nullopt;
+  const double window = p.sampleAngle / p.rate;                                  // s
+  const double unit = std::sqrt(gravity * dMean);                                // sqrt(g d_mean)
+  const double moved = movedThreshold(p, c, dMean, gravity) / window / unit;     // in sqrt(g d_mean)
+  if (!(moved > c.motionSpeed * (1.0 + 1e-9))) return std::nullopt;  // the speed floor at motionSpeed is not warned
+  // The window at which the moved test's speed equals the in-motion speed.
+  const double minWindow = c.moveDisplacement / c.motionSpeed * std::sqrt(dMean / gravity) * p.rate;  // rad
+  return "/tilt/sample_deg: at " + g3(p.rate * kRadToDeg) + " deg/s a window of " + g3(p.sampleAngle * kRadToDeg) +
+         " deg lasts " + g3(window) + " s, so a particle counts as moved (" + g3(c.moveDisplacement) +
+         " d_mean in a window) only at a mean speed above " + g3(moved) +
+         " sqrt(g d_mean), faster than the in-motion speed " + g3(c.motionSpeed) +
+         " sqrt(g d_mean): the angles found then grow with the rate and fall with a longer window, so read them "
+         "with the window they were found with; a window of at least " +
+         g3(minWindow * kRadToDeg) + " deg (or a rate of at most " +
+         g3(p.sampleAngle / (c.moveDisplacement / c.motionSpeed * std::sqrt(dMean / gravity)) * kRadToDeg) +
+         " deg/s) avoids this (docs/tilting-test.md, \"Window and rate\")";
 }
 
 std::string surfaceCriterionText(const TiltCriteria& c) {

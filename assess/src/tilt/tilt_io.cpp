@@ -28,11 +28,12 @@ bool degrees(ObjectReader& r, std::string_view key, double& rad, const Range& ra
 
 void readCriteria(const Reporter& rep, const json* node, TiltCriteria& c) {
   ObjectReader r(rep, node, "/tilt/criteria",
-                 {"move_displacement_d", "motion_speed_sqrt_gd", "heap_layers", "sustain_deg", "sustain_share",
+                 {"move_displacement_d", "motion_speed_sqrt_gd", "moved_speed_sqrt_gd", "heap_layers", "sustain_deg", "sustain_share",
                   "heap_com_shift_d", "bulk_fraction", "bulk_com_shift_l", "after_failure_deg"},
                  "a criteria object");
   r.number("move_displacement_d", c.moveDisplacement, Range::gt(0));
   r.number("motion_speed_sqrt_gd", c.motionSpeed, Range::gt(0));
+  r.number("moved_speed_sqrt_gd", c.movedSpeed, Range::ge(0));
   r.number("heap_layers", c.heapLayers, Range::gt(0));
   degrees(r, "sustain_deg", c.sustain, Range::ge(0));
   r.number("sustain_share", c.sustainShare, Range::ge(0));

@@ -131,6 +131,7 @@ nlohmann::json TiltResult::toJson() const {
   const auto& c = criteria;
   j["criteria"] = {{"move_displacement_d", c.moveDisplacement},
                    {"motion_speed_sqrt_gd", c.motionSpeed},
+                   {"moved_speed_sqrt_gd", c.movedSpeed},
                    {"heap_layers", c.heapLayers},
                    {"sustain_deg", deg(c.sustain)},
                    {"sustain_share", c.sustainShare},

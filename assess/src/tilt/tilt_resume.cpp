@@ -122,7 +122,7 @@ std::uint64_t tiltFingerprint(const TiltRequest& req) {
     o.f64(v);
   const TiltCriteria& c = req.criteria;
   for (double v : {c.moveDisplacement, c.motionSpeed, c.heapLayers, c.sustain, c.sustainShare, c.heapComShift,
-                   c.bulkFraction, c.bulkComShift, c.afterFailure})
+                   c.bulkFraction, c.bulkComShift, c.afterFailure, c.movedSpeed})
     o.f64(v);
   o.vec(req.seeds);
   o.flag(req.output.snapshots);

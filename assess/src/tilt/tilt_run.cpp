@@ -86,7 +86,7 @@ class SeedRun {
  public:
   SeedRun(const Model& m, const Model& pourModel, const TiltRequest& req, std::uint64_t seed, std::size_t seedIndex,
           SeedProgress& progress, const Stop& cancel)
-      : m_(m), pourModel_(pourModel), req_(req), p_(req.protocol), c_(req.criteria), seedIndex_(seedIndex), progress_(progress),
+      : m_(m), pourModel_(pourModel), req_(req), p_(req.protocol), c_(effectiveCriteria(req)), seedIndex_(seedIndex), progress_(progress),
         cancel_(cancel), ws_(makeWorkspace(pourModel)), observer_(req.observer.get()) {
     out_.seed = seed;
   }
@@ -160,7 +160,7 @@ class SeedRun {
   const Model& pourModel_;  // m_ with a collar above the rim (see pourWorld)
   const TiltRequest& req_;
   const TiltProtocol& p_;
-  const TiltCriteria& c_;
+  const TiltCriteria c_;  ///< effectiveCriteria(req)
   std::size_t seedIndex_;
   SeedProgress& progress_;
   const Stop& cancel_;
@@ -175,6 +175,7 @@ class SeedRun {
   Vec2 pivot_{0, 0};
   Vec2 g0_{0, -9.81};
   double gMag_ = 9.81;
+  double dMove_ = 0.0;  ///< m: the moved threshold (movedThreshold)
   double mass0_ = 0, mMean_ = 0, keScale_ = 0;  // keScale = m_mean g d_mean
   Vec2 com0_{0, 0};
   // per id
@@ -273,6 +274,7 @@ class SeedRun {
     out_.profileX.resize(bins_);
     for (std::size_t b = 0; b < bins_; ++b)
       out_.profileX[b] = x0_ + (static_cast<double>(b) + 0.5) * (x1_ - x0_) / static_cast<double>(bins_);
+    dMove_ = movedThreshold(p_, c_, m_.dMean, gMag_);
     const double window = p_.kind == TiltProtocolKind::Continuous ? p_.sampleAngle : p_.stepAngle;
     ringSize_ = static_cast<std::size_t>(std::ceil(c_.sustain / window)) + 4;
     if (!req_.outDir.empty() && req_.output.vtkFrames > 0) {
@@ -465,7 +467,7 @@ class SeedRun {
     t.time = s_.time - tiltStart_;
     Vec2 mq{removedMx_, removedMy_};
     double moved = removedInWindow_, inMotion = 0.0, ke = 0.0;
-    const double dMove = c_.moveDisplacement * m_.dMean;
+    const double dMove = dMove_;
     const double vMotion = c_.motionSpeed * std::sqrt(gMag_ * m_.dMean);
     TiltSnapshot snap;
     snap.angle = angle_;
@@ -647,7 +649,7 @@ class SeedRun {
   /// sample, spilled particles included (as sample() counts it).
   double movedSinceSample() const {
     const Frame f(s_.container, pivot_);
-    const double dMove = c_.moveDisplacement * m_.dMean;
+    const double dMove = dMove_;
     double moved = removedInWindow_;
     for (std::size_t k = 0; k < s_.size(); ++k) {
       const auto id = s_.id[k];
@@ -809,7 +811,7 @@ TiltResult runTilt(const TiltRequest& req, ProgressSink& progress, const CancelT
   const auto pourModel = compile(pourWorld(req.base.world, *model));
   TiltResult r;
   r.protocol = req.protocol;
-  r.criteria = req.criteria;
+  r.criteria = effectiveCriteria(req);
   r.material = req.base.world.materials.at(0);
   r.wallMaterial = req.base.world.materials.size() > 1 ? req.base.world.materials[1] : r.material;
   r.caseFile = req.base.source;
@@ -819,6 +821,10 @@ TiltResult runTilt(const TiltRequest& req, ProgressSink& progress, const CancelT
   // Said at once (a warned-about case may fail long before it has a result), and kept in it.
   for (const auto& w : warn.items) {
     r.warnings.push_back(w.path + ": " + w.message);
+    progress.warning(r.warnings.back());
+  }
+  if (auto w = windowSpeedWarning(req.protocol, req.criteria, model->dMean, model->spec.gravity.norm())) {
+    r.warnings.push_back(*w);
     progress.warning(r.warnings.back());
   }
   prepareOutputDir(req.outDir, progress);

@@ -74,6 +74,13 @@ struct TiltCriteria {
   /// A particle is "in motion" at an instant when its speed relative to the box exceeds
   /// this x sqrt(g d_mean) (curves and snapshot colours).
   double motionSpeed = 0.05;
+  /// Continuous protocol (0: off): a particle also counts as moved in a window when its
+  /// displacement exceeds movedSpeed sqrt(g d_mean) x the window's duration (sampleAngle /
+  /// rate), i.e. the moved threshold is min(moveDisplacement d_mean, that); so at a fast rate
+  /// the moved test asks for a mean speed (the in-motion speed by default), not a distance the
+  /// window is too short for (docs/tilting-test.md, "Window and rate"). At the IMSBC rate the
+  /// distance governs. Not used by step-and-relax.
+  double movedSpeed = 0.05;
   /// Heap formation (first critical angle): the mass that moved in a window is at least
   /// this many free-surface layers' worth, i.e. heapLayers x d_mean / H of the bed's mass.
   double heapLayers = 1.0;
@@ -144,6 +151,25 @@ TiltAngles detectAngles(const std::vector<TiltSample>& curve, const TiltCriteria
 std::string heapCriterionText(const TiltCriteria& c);
 std::string reposeCriterionText(const TiltCriteria& c);
 std::string surfaceCriterionText(const TiltCriteria& c);
+
+/// The continuous protocol's window is `sampleAngle` of tilt, so it lasts sampleAngle / rate
+/// seconds, and a particle counts as "moved" in it only at a mean speed above
+/// moveDisplacement d_mean / that time. When that speed is above the "in motion" speed
+/// (motionSpeed sqrt(g d_mean)), a flow that the curves show as in motion can pass the
+/// moved test unseen, and the angles found grow with the rate and fall with a longer window
+/// (docs/tilting-test.md, "Window and rate"). Returns the warning (naming the implied speed
+/// and the shortest window that avoids it), or nothing; nothing for step-and-relax, whose
+/// window includes the hold.
+/// The displacement (m) over a window above which a particle counts as moved:
+/// moveDisplacement d_mean, or, with movedSpeed > 0 in the continuous protocol, the smaller
+/// of that and movedSpeed sqrt(g d_mean) x sampleAngle / rate.
+double movedThreshold(const TiltProtocol& p, const TiltCriteria& c, double dMean, double gravity);
+struct TiltRequest;
+/// The criteria a run uses: the request's, with movedSpeed 0 for step-and-relax (whose window
+/// includes the hold, so a speed floor has no meaning there).
+TiltCriteria effectiveCriteria(const TiltRequest& req);
+std::optional<std::string> windowSpeedWarning(const TiltProtocol& p, const TiltCriteria& c, double dMean,
+                                              double gravity);
 
 // ---- statistics -------------------------------------------------------------------------
 /// Two-sided Student-t quantile t_{1-alpha/2, dof}, e.g. studentT(0.95, 2) = 4.303.
