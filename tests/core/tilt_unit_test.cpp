@@ -164,6 +164,52 @@ TEST(TiltCriteria, WarnsWhenTheContinuousWindowIsTooShortForTheMovedTest) {
   EXPECT_DOUBLE_EQ(assess::movedThreshold(p, f, 0.005, g), 0.5 * 0.005);
 }
 
+// The bulk-slide test with the speed floor, at a fast rate: a window shorter than
+// bulkComSpan = 0.5 d / (0.05 sqrt(g d)) = 10 sqrt(d/g) (0.175 s at 3 mm) is judged with the
+// windows after it up to that span from its start (0.02 s windows: the window k and the 8
+// after it, 0.18 s): all must pass the 20 % bulk fraction and the CoM must move 0.002 L over
+// them; the angle is the first window's. Synthetic curve: bulk motion from 20 deg (k = 40),
+// 0.000225 L of CoM shift per window (9 windows: 0.002025 L >= 0.002 L, one window: not
+// enough), and a one-window transient at 10 deg (k = 20: 30 % moved, 0.003 L in 0.2 s after
+// it spread over windows that do not pass the fraction) that must not count.
+TEST(TiltCriteria, BulkSlideAtAFastRateMustLastTheFloorTime) {
+  const auto sc = scales();  // d 3 mm, L 0.09 m
+  assess::TiltCriteria c;
+  EXPECT_NEAR(assess::bulkComSpan(c, sc), 10.0 * std::sqrt(0.003 / 9.81), 1e-12);
+  std::vector<TiltSample> cv;
+  double com = 0.0;
+  for (int k = 0; k <= 60; ++k) {  // 0.5 deg windows at 25 deg/s: 0.02 s each
+    TiltSample t;
+    t.angle = 0.5 * k * kDegToRad;
+    t.time = 0.02 * k;
+    if (k == 20) t.movedFraction = 0.3;
+    if (k >= 20 && k < 30) com -= 0.0003 * sc.bedLength;  // creep after the transient
+    if (k >= 40) {
+      t.movedFraction = 0.3;
+      com -= 0.000225 * sc.bedLength;
+    }
+    t.comAlong = com;
+    t.surfaceAngle = t.angle;
+    cv.push_back(t);
+  }
+  const auto a = assess::detectAngles(cv, c, sc);
+  ASSERT_TRUE(a.repose.found);
+  EXPECT_NEAR(a.repose.angle / kDegToRad, 20.0, 1e-9);
+  // While the run goes on, a candidate whose span is not complete is not reported yet; a
+  // curve that ended inside the span is judged on what it has (5 windows: 0.001125 L, short).
+  const std::vector<TiltSample> part(cv.begin(), cv.begin() + 45);
+  EXPECT_FALSE(assess::detectAngles(part, c, sc, false).repose.found);
+  EXPECT_FALSE(assess::detectAngles(part, c, sc, true).repose.found);
+  const std::vector<TiltSample> upToSpan(cv.begin(), cv.begin() + 49);
+  EXPECT_TRUE(assess::detectAngles(upToSpan, c, sc, false).repose.found);
+  // The floor off: one window's shift must reach 0.002 L, which none does here.
+  c.movedSpeed = 0.0;
+  EXPECT_FALSE(assess::detectAngles(cv, c, sc).repose.found);
+  // A curve without times (all 0) keeps the one-window rule.
+  for (auto& t : cv) t.time = 0.0;
+  EXPECT_FALSE(assess::detectAngles(cv, assess::TiltCriteria{}, sc).repose.found);
+}
+
 TEST(TiltStats, StudentTQuantiles) {
   EXPECT_NEAR(assess::studentT(0.95, 1), 12.706, 1e-3);
   EXPECT_NEAR(assess::studentT(0.95, 2), 4.303, 1e-3);

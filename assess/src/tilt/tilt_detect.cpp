@@ -122,6 +122,11 @@ double fitSurfaceSlope(const std::vector<double>& x, const std::vector<double>& 
   return std::atan((n * sxy - sx * sy) / den);
 }
 
+double bulkComSpan(const TiltCriteria& c, const TiltScales& s) {
+  if (!(c.movedSpeed > 0.0) || !(s.gravity > 0.0) || !(s.dMean > 0.0)) return 0.0;
+  return c.moveDisplacement * s.dMean / (c.movedSpeed * std::sqrt(s.gravity * s.dMean));
+}
+
 namespace {
 std::string speedFloorText(const TiltCriteria& c) {
   if (!(c.movedSpeed > 0.0)) return "";
@@ -141,7 +146,12 @@ std::string reposeCriterionText(const TiltCriteria& c) {
   return "bulk_slide: first window in which at least " + g(c.bulkFraction) + " of the bed's mass moved more than " +
          g(c.moveDisplacement) + " d_mean (box frame)" + speedFloorText(c) + " and the CoM moved downhill by at least " +
          g(c.bulkComShift) +
-         " x the bed length; the angle is the box-top angle to the horizontal at the end of that window (IMSBC 2.1.2)";
+         " x the bed length" +
+         (c.movedSpeed > 0.0 ? " (a continuous window shorter than " + g(c.moveDisplacement / c.movedSpeed) +
+                                   " sqrt(d_mean/g) is judged with the windows up to that time from its start: each "
+                                   "must pass the mass fraction, the CoM shift is taken over them)"
+                             : std::string()) +
+         "; the angle is the box-top angle to the horizontal at the end of that window (IMSBC 2.1.2)";
 }
 
 double movedThreshold(const TiltProtocol& p, const TiltCriteria& c, double dMean, double gravity) {
@@ -219,10 +229,30 @@ TiltAngles detectAngles(const std::vector<TiltSample>& cv, const TiltCriteria& c
       break;
     }
   }
-  // Bulk sliding: the IMSBC angle of repose.
+  // Bulk sliding: the IMSBC angle of repose. With the moved test's speed floor (continuous
+  // protocol) a window shorter than bulkComSpan(c, s) is judged with the windows after it up
+  // to that span from its start: every one must pass the bulk fraction (the bulk keeps moving
+  // for that time) and the CoM shift is taken over the span; the angle is the first window's.
+  const double span = bulkComSpan(c, s);
   for (std::size_t k = 1; k < n; ++k) {
-    const double shift = -(cv[k].comAlong - cv[k - 1].comAlong);
-    if (cv[k].movedFraction >= c.bulkFraction && shift >= c.bulkComShift * s.bedLength) {
+    if (cv[k].movedFraction < c.bulkFraction) continue;
+    std::size_t e = k;
+    bool sustained = true;
+    if (span > 0.0 && cv[k].time > cv[k - 1].time) {
+      while (e < n && cv[e].time - cv[k - 1].time < span) {
+        if (cv[e].movedFraction < c.bulkFraction) { sustained = false; break; }
+        ++e;
+      }
+      if (sustained && e == n) {
+        if (!complete) break;  // not decidable yet
+        e = n - 1;             // the curve ended inside the span: judged on what there is
+      } else if (sustained && cv[e].movedFraction < c.bulkFraction) {
+        sustained = false;
+      }
+    }
+    if (!sustained) continue;
+    const double shift = -(cv[e].comAlong - cv[k - 1].comAlong);
+    if (shift >= c.bulkComShift * s.bedLength) {
       out.repose.found = true;
       out.repose.angle = cv[k].angle;
       out.repose.index = k;

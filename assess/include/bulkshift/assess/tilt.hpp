@@ -164,6 +164,10 @@ std::string surfaceCriterionText(const TiltCriteria& c);
 /// moveDisplacement d_mean, or, with movedSpeed > 0 in the continuous protocol, the smaller
 /// of that and movedSpeed sqrt(g d_mean) x sampleAngle / rate.
 double movedThreshold(const TiltProtocol& p, const TiltCriteria& c, double dMean, double gravity);
+/// The time (s) over which the bulk-slide test judges a short window with those before it when
+/// the moved test has its speed floor: moveDisplacement d_mean / (movedSpeed sqrt(g d_mean)); 0
+/// without it.
+double bulkComSpan(const TiltCriteria& c, const TiltScales& s);
 struct TiltRequest;
 /// The criteria a run uses: the request's, with movedSpeed 0 for step-and-relax (whose window
 /// includes the hold, so a speed floor has no meaning there).
