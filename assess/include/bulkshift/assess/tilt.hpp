@@ -152,26 +152,26 @@ std::string heapCriterionText(const TiltCriteria& c);
 std::string reposeCriterionText(const TiltCriteria& c);
 std::string surfaceCriterionText(const TiltCriteria& c);
 
-/// The continuous protocol's window is `sampleAngle` of tilt, so it lasts sampleAngle / rate
-/// seconds, and a particle counts as "moved" in it only at a mean speed above
-/// moveDisplacement d_mean / that time. When that speed is above the "in motion" speed
-/// (motionSpeed sqrt(g d_mean)), a flow that the curves show as in motion can pass the
-/// moved test unseen, and the angles found grow with the rate and fall with a longer window
-/// (docs/tilting-test.md, "Window and rate"). Returns the warning (naming the implied speed
-/// and the shortest window that avoids it), or nothing; nothing for step-and-relax, whose
-/// window includes the hold.
 /// The displacement (m) over a window above which a particle counts as moved:
 /// moveDisplacement d_mean, or, with movedSpeed > 0 in the continuous protocol, the smaller
 /// of that and movedSpeed sqrt(g d_mean) x sampleAngle / rate.
 double movedThreshold(const TiltProtocol& p, const TiltCriteria& c, double dMean, double gravity);
-/// The time (s) over which the bulk-slide test judges a short window with those before it when
-/// the moved test has its speed floor: moveDisplacement d_mean / (movedSpeed sqrt(g d_mean)); 0
-/// without it.
+/// The time (s) over which the bulk-slide test judges a short window together with the
+/// windows after it when the moved test has its speed floor: moveDisplacement d_mean /
+/// (movedSpeed sqrt(g d_mean)); 0 without it.
 double bulkComSpan(const TiltCriteria& c, const TiltScales& s);
 struct TiltRequest;
 /// The criteria a run uses: the request's, with movedSpeed 0 for step-and-relax (whose window
 /// includes the hold, so a speed floor has no meaning there).
 TiltCriteria effectiveCriteria(const TiltRequest& req);
+/// The continuous protocol's window is `sampleAngle` of tilt, so it lasts sampleAngle / rate
+/// seconds, and a particle counts as "moved" in it only at a mean speed above
+/// movedThreshold / that time. When that speed is above the "in motion" speed (motionSpeed
+/// sqrt(g d_mean)), which happens at fast rates with the speed floor off, a flow that the
+/// curves show as in motion can pass the moved test unseen, and the angles found grow with
+/// the rate and fall with a longer window (docs/tilting-test.md, "Window and rate"). Returns
+/// the warning (naming the implied speed and the shortest window that avoids it), or nothing;
+/// nothing for step-and-relax, whose window includes the hold.
 std::optional<std::string> windowSpeedWarning(const TiltProtocol& p, const TiltCriteria& c, double dMean,
                                               double gravity);
 
