@@ -16,6 +16,7 @@
 #include "bulkshift/core/container.hpp"
 #include "bulkshift/core/contact_laws.hpp"
 #include "json_util.hpp"
+#include "num_text.hpp"
 
 namespace bulkshift::assess {
 
@@ -50,11 +51,7 @@ std::string locate(const std::string& file, const std::string& pointer) {
   return file + ": " + pointer;
 }
 
-std::string formatNumber(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
+std::string formatNumber(double x) { return printNum(x); }
 
 bool Range::contains(double x) const {
   if (lo == Bound::Open && !(x > loValue)) return false;

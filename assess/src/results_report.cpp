@@ -8,17 +8,13 @@
 #include "bulkshift/core/vec.hpp"
 #include "bulkshift/rules/hash.hpp"
 #include "bulkshift/rules/svg_plot.hpp"
+#include "num_text.hpp"
 
 namespace bulkshift::assess {
 
 namespace {
 
-std::string fmt(double x, const char* f = "%.2f") {
-  if (!std::isfinite(x)) return "-";
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
+std::string fmt(double x, const char* f = "%.2f") { return detail::printNum(x, f, "-"); }
 
 std::string numText(const nlohmann::json& v, const char* f = "%.3g") {
   if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";

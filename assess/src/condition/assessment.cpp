@@ -21,6 +21,7 @@
 #include "bulkshift/rules/formulas.hpp"
 #include "bulkshift/rules/hash.hpp"
 #include "bulkshift/rules/svg_plot.hpp"
+#include "../num_text.hpp"
 
 namespace bulkshift::assess {
 
@@ -32,12 +33,7 @@ namespace {
 constexpr double kDeg = core::kDegToRad;
 constexpr double kRad = core::kRadToDeg;
 
-std::string fmt(double x, const char* f = "%.4g") {
-  if (!std::isfinite(x)) return "-";
-  char b[48];
-  std::snprintf(b, sizeof b, f, x + 0.0);
-  return b;
-}
+std::string fmt(double x, const char* f = "%.4g") { return detail::printNum(x + 0.0, f, "-"); }  // + 0.0: no "-0"
 std::string fdeg(double rad) { return fmt(rad * kRad, "%.2f"); }
 
 /// Linear interpolation in a (heel, value) table; odd continuation below 0.

@@ -12,6 +12,7 @@
 #include "bulkshift/assess/hull.hpp"
 #include "bulkshift/core/diagnostics.hpp"
 #include "hull_detail.hpp"
+#include "../num_text.hpp"
 
 namespace bulkshift::assess {
 
@@ -25,11 +26,7 @@ constexpr double kDeg = core::kDegToRad;
   throw core::InputError(std::move(d));
 }
 
-std::string num(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
-  return buf;
-}
+std::string num(double x) { return detail::printNum(x, "%.10g"); }
 
 /// The line offset c (n . p <= c is wet, n = (sin phi, cos phi)) at which the immersed area
 /// is `area`: safeguarded Newton (dA/dc = waterline length) inside a bisection bracket.

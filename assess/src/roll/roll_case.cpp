@@ -12,6 +12,7 @@
 #include "bulkshift/assess/roll.hpp"
 #include "bulkshift/assess/output_dir.hpp"
 #include "bulkshift/core/diagnostics.hpp"
+#include "../wall_interval.hpp"
 #include "roll_resume.hpp"
 
 namespace bulkshift::assess {
@@ -600,9 +601,7 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
       save.criticalRuns = runsDone;
       writeCheckpoint();
     };
-    const auto criticalSaveEvery = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::duration<double>(std::max(0.0, req.checkpointInterval)));
-    auto nextCriticalSave = std::chrono::steady_clock::now() + criticalSaveEvery;
+    detail::WallInterval criticalSave(req.checkpointInterval);
     auto caps = [&](double a, double phase) {
       const std::size_t done = runsDone.size();
       bool capsized;
@@ -611,11 +610,7 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
       else
         capsized = capsRun(a, phase);
       runsDone.emplace_back(a, phase, capsized);
-      if (!req.checkpointPath.empty() && req.checkpointInterval > 0.0 &&
-          std::chrono::steady_clock::now() >= nextCriticalSave) {
-        saveCritical();
-        nextCriticalSave = std::chrono::steady_clock::now() + criticalSaveEvery;
-      }
+      if (!req.checkpointPath.empty() && req.checkpointInterval > 0.0 && criticalSave.due()) saveCritical();
       return capsized;
     };
     if (res.limitAngle > 0.0) {

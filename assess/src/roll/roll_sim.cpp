@@ -8,6 +8,7 @@
 
 #include "bulkshift/assess/roll.hpp"
 #include "bulkshift/core/diagnostics.hpp"
+#include "../wall_interval.hpp"
 
 namespace bulkshift::assess {
 
@@ -368,9 +369,7 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
   const std::uint64_t sampleEvery = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(set.sampleInterval / dt)));
   // Periodic checkpoints: due by the wall clock, taken at a progress check.
   const bool autosave = set.autosave && set.autosaveInterval > 0.0;
-  const auto saveEvery = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(autosave ? set.autosaveInterval : 0.0));
-  auto nextSave = std::chrono::steady_clock::now() + saveEvery;
+  detail::WallInterval save(autosave ? set.autosaveInterval : 0.0);
   const std::uint64_t reportEvery = std::max<std::uint64_t>(1, std::min<std::uint64_t>(sampleEvery * 10, 20000));
   if (!resuming) out.maxAbsRoll = std::abs(phi);
   for (std::uint64_t n = first; n <= nSteps; ++n) {
@@ -434,11 +433,10 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
         if (ckpt) capture(*ckpt);
         throw Cancelled{};
       }
-      if (autosave && std::chrono::steady_clock::now() >= nextSave) {
+      if (autosave && save.due()) {
         RollCheckpoint c;
         capture(c);
         set.autosave(c);
-        nextSave = std::chrono::steady_clock::now() + saveEvery;
       }
       progress.progress(t / set.duration, granular ? "roll (granular)" : "roll (frozen)");
     }

@@ -17,6 +17,7 @@
 #include "bulkshift/core/diagnostics.hpp"
 #include "bulkshift/core/vec.hpp"
 #include "tilt_internal.hpp"
+#include "../num_text.hpp"
 
 namespace bulkshift::assess {
 
@@ -31,11 +32,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// rules.md 1.8: the "+3 deg" is [R], not confirmed by any text copy).
 constexpr double kShipboardOffset = 3.0 * kDegToRad;
 
-std::string fmtNum(double x, const char* f = "%.4g") {
-  char b[48];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
+std::string fmtNum(double x, const char* f = "%.4g") { return detail::printNum(x, f); }
 
 nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 nlohmann::json deg(double x) { return num(std::isfinite(x) ? std::round(x * kRadToDeg * 1e9) / 1e9 : x); }

@@ -15,6 +15,7 @@
 #include "bulkshift/core/vec.hpp"
 #include "bulkshift/rules/svg_plot.hpp"
 #include "tilt_internal.hpp"
+#include "../num_text.hpp"
 
 namespace bulkshift::assess {
 
@@ -31,12 +32,7 @@ constexpr const char* kColors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "
 nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 nlohmann::json deg(double x) { return std::isfinite(x) ? num(std::round(x * kRadToDeg * 1e9) / 1e9) : nlohmann::json(nullptr); }
 
-std::string fmt(double x, const char* f = "%.4g") {
-  if (!std::isfinite(x)) return "";
-  char b[48];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
+std::string fmt(double x, const char* f = "%.4g") { return detail::printNum(x, f, ""); }
 
 std::string rateLabel(double rate) { return rate > 0.0 ? fmt(rate * kRadToDeg, "%g") + " deg/s" : "step-and-relax"; }
 

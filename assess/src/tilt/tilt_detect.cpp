@@ -9,6 +9,7 @@
 #include "bulkshift/assess/tilt.hpp"
 #include "bulkshift/core/vec.hpp"
 #include "tilt_internal.hpp"
+#include "../num_text.hpp"
 
 namespace bulkshift::assess {
 
@@ -17,17 +18,8 @@ using core::kRadToDeg;
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string g(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", x);
-  return b;
-}
-
-std::string g3(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", x);
-  return b;
-}
+std::string g(double x) { return detail::printNum(x); }
+std::string g3(double x) { return detail::printNum(x, "%.3g"); }
 
 /// Regularised incomplete beta I_x(a, b) (continued fraction, Lentz).
 double betaCf(double a, double b, double x) {

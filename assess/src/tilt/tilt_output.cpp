@@ -13,6 +13,7 @@
 #include "bulkshift/rules/svg_plot.hpp"
 #include "bulkshift/assess/tilt_session.hpp"
 #include "tilt_internal.hpp"
+#include "../num_text.hpp"
 
 namespace bulkshift::assess {
 
@@ -36,12 +37,7 @@ nlohmann::json estimateJson(const AngleEstimate& e, const std::vector<TiltSample
   return j;
 }
 
-std::string fmt(double x, const char* f = "%.6g") {
-  if (!std::isfinite(x)) return "";
-  char b[48];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
+std::string fmt(double x, const char* f = "%.6g") { return detail::printNum(x, f, ""); }
 
 
 std::string snapshotSvg(const TiltResult& r, const TiltSeedResult& s, const TiltSnapshot& snap, const std::string& title) {

@@ -22,6 +22,7 @@
 #include "bulkshift/core/step.hpp"
 #include "../resume_io.hpp"
 #include "tilt_internal.hpp"
+#include "../num_text.hpp"
 
 namespace bulkshift::assess {
 
@@ -32,11 +33,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string fmtDeg(double rad) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", rad * kRadToDeg);
-  return b;
-}
+std::string fmtDeg(double rad) { return detail::printNum(rad * kRadToDeg, "%.2f"); }
 
 /// Box-frame transform of a pose with its sine and cosine computed once.
 struct Frame {

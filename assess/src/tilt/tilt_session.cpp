@@ -12,6 +12,7 @@
 #include "bulkshift/core/diagnostics.hpp"
 #include "bulkshift/core/vec.hpp"
 #include "tilt_internal.hpp"
+#include "../num_text.hpp"
 
 namespace bulkshift::assess {
 
@@ -47,11 +48,7 @@ class SeedIndexObserver final : public TiltObserver {
   std::size_t index_;
 };
 
-std::string fmt(double x, const char* f) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
+std::string fmt(double x, const char* f) { return detail::printNum(x, f); }
 
 }  // namespace
 
