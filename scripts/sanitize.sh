@@ -11,7 +11,8 @@
 # Usage: scripts/sanitize.sh [--validation | --ci] [--jobs N] [--exclude REGEX] [--configure-only]
 #   --validation      the unit and the validation tests, not only the unit tests
 #   --ci              the unit and the validation tests but those labelled sanitizer_long (the
-#                     ones that take many minutes here, tests/CMakeLists.txt): CI's stage
+#                     ones that take many minutes here, tests/CMakeLists.txt), and of three of
+#                     those one case each (label sanitizer_ci): CI's stage
 #   --jobs N          build and test N at a time (default 1; 2 on a 2-core machine)
 #   --exclude REGEX   leave out the tests (and their builds) matching REGEX
 #   --configure-only  install the packages and configure the build, nothing more
@@ -30,11 +31,11 @@ configure_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --validation) labels="unit|validation"; shift ;;
-    --ci) labels="unit|validation"; exclude_labels="sanitizer_long"; shift ;;
+    --ci) labels="unit|validation|sanitizer_ci"; exclude_labels="sanitizer_long"; shift ;;
     --jobs) jobs="${2:?--jobs needs a number}"; shift 2 ;;
     --exclude) exclude="${2:?--exclude needs a regular expression}"; shift 2 ;;
     --configure-only) configure_only=1; shift ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
     *) echo "sanitize.sh: unknown option '$1' (expected --validation, --ci, --jobs N, --exclude REGEX or --configure-only)" >&2; exit 2 ;;
   esac
 done
@@ -72,7 +73,8 @@ nice -n 15 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 [ "$configure_only" -eq 1 ] && exit 0
 
 # ---- build what the tests to run need (and the bulkshift executable the CLI tests start) -
-mapfile -t targets < <(ctest --test-dir "$dir" -L "$labels" ${exclude_labels:+-LE "$exclude_labels"} ${exclude:+-E "$exclude"} -N | sed -n 's/^ *Test *#[0-9]*: *//p')
+# (a test named binary.Suite.Case runs one case of the binary: tests/CMakeLists.txt)
+mapfile -t targets < <(ctest --test-dir "$dir" -L "$labels" ${exclude_labels:+-LE "$exclude_labels"} ${exclude:+-E "$exclude"} -N | sed -n 's/^ *Test *#[0-9]*: *\([^.]*\).*/\1/p' | sort -u)
 nice -n 15 cmake --build "$dir" --parallel "$jobs" --target bulkshift "${targets[@]}"
 
 # ---- run -------------------------------------------------------------------------------

@@ -57,6 +57,26 @@ foreach(t validation_calibrate_test validation_pile_test validation_roll_coupled
     set_property(TEST ${t} APPEND PROPERTY LABELS sanitizer_long)
   endif()
 endforeach()
+# Of those, one case each of three runs in CI's sanitizer stage as a test of its own (label
+# sanitizer_ci, which only scripts/sanitize.sh --ci selects; the normal stage runs the whole
+# binaries): the coupled roll's frozen limit (35 s sanitized), the frictionless tilt (148 s)
+# and the viscous-law pile (124 s). The other four are one long case each (218-1023 s).
+# COST in the scale of the list below (a sanitized test takes 5-7 times its normal time).
+foreach(tc validation_roll_coupled_test:RollCoupled.ImmovableGranularCargoGivesTheFrozenRoll:8
+           validation_tilt_test:TiltValidation.FrictionlessDiscsFailAtALowAngle:28
+           validation_pile_test:Pile.ViscousLawHeapCreeps:24)
+  string(REPLACE ":" ";" p ${tc})
+  list(GET p 0 t)
+  list(GET p 1 c)
+  list(GET p 2 cost)
+  if(TEST ${t})
+    add_test(NAME ${t}.${c} COMMAND ${t} --gtest_filter=${c})
+    # A filter that selects nothing passes in GoogleTest ("0 tests"): that fails here.
+    set_tests_properties(${t}.${c} PROPERTIES LABELS sanitizer_ci COST ${cost}
+                         ENVIRONMENT "BULKSHIFT_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+                         FAIL_REGULAR_EXPRESSION "\\[  PASSED  \\] 0 tests")
+  endif()
+endforeach()
 # ctest -j starts the most costly tests first (COST); on a fresh clone, with no timings of an
 # earlier run, it would otherwise start them in number order and the longest could start last.
 # Seconds of a normal run on 2 cores (the order is what matters).
