@@ -12,20 +12,34 @@
 
 namespace bulkshift::gui {
 
+WarningFn warningsTo(QObject* context, std::function<void(const QString&)> onWarning) {
+  return [context, f = std::move(onWarning)](const QString& w) {
+    QMetaObject::invokeMethod(context, [f, w] { f(w); }, Qt::QueuedConnection);
+  };
+}
+
+QStringList toQStringList(const std::vector<std::string>& v) {
+  QStringList out;
+  out.reserve(static_cast<qsizetype>(v.size()));
+  for (const auto& s : v) out << QString::fromStdString(s);
+  return out;
+}
+
 namespace {
 template <class T>
-void fail(QPromise<JobOutcome<T>>& promise, const QString& message) {
+void fail(QPromise<JobOutcome<T>>& promise, const PromiseProgress<JobOutcome<T>>& progress, const QString& message) {
   JobOutcome<T> o;
   o.final = true;
   o.error = message;
+  o.warnings = progress.warnings();
   promise.addResult(std::move(o));
 }
 }  // namespace
 
-QFuture<TiltOutcome> startTilt(assess::TiltRequest req, assess::CancelToken token) {
-  return QtConcurrent::run([req = std::move(req), token](QPromise<TiltOutcome>& promise) {
+QFuture<TiltOutcome> startTilt(assess::TiltRequest req, assess::CancelToken token, WarningFn onWarning) {
+  return QtConcurrent::run([req = std::move(req), token, onWarning = std::move(onWarning)](QPromise<TiltOutcome>& promise) {
     promise.setProgressRange(0, 1000);
-    PromiseProgress<TiltOutcome> progress(promise, token);
+    PromiseProgress<TiltOutcome> progress(promise, token, onWarning);
     try {
       bool cancelled = false;
       auto r = assess::runTiltBySeed(
@@ -34,6 +48,7 @@ QFuture<TiltOutcome> startTilt(assess::TiltRequest req, assess::CancelToken toke
             TiltOutcome o;
             o.value = soFar;
             o.hasValue = true;
+            o.warnings = progress.warnings();
             promise.addResult(std::move(o));
           },
           &cancelled);
@@ -42,11 +57,12 @@ QFuture<TiltOutcome> startTilt(assess::TiltRequest req, assess::CancelToken toke
       o.hasValue = true;
       o.cancelled = cancelled;
       o.final = true;
+      o.warnings = progress.warnings();
       promise.addResult(std::move(o));
     } catch (const core::InputError& e) {
-      fail(promise, QString::fromStdString(e.diagnostics().str()));
+      fail(promise, progress, QString::fromStdString(e.diagnostics().str()));
     } catch (const std::exception& e) {
-      fail(promise, QStringLiteral("the run failed: ") + QString::fromStdString(e.what()));
+      fail(promise, progress, QStringLiteral("the run failed: ") + QString::fromStdString(e.what()));
     }
   });
 }
@@ -54,32 +70,34 @@ QFuture<TiltOutcome> startTilt(assess::TiltRequest req, assess::CancelToken toke
 namespace {
 /// A service run off the GUI thread: its result, "cancelled", or its error text.
 template <class Outcome, class Request, class Run>
-QFuture<Outcome> startService(Request req, assess::CancelToken token, Run run) {
-  return QtConcurrent::run([req = std::move(req), token, run](QPromise<Outcome>& promise) {
+QFuture<Outcome> startService(Request req, assess::CancelToken token, WarningFn onWarning, Run run) {
+  return QtConcurrent::run([req = std::move(req), token, onWarning = std::move(onWarning), run](QPromise<Outcome>& promise) {
     promise.setProgressRange(0, 1000);
-    PromiseProgress<Outcome> progress(promise, token);
+    PromiseProgress<Outcome> progress(promise, token, onWarning);
     try {
       Outcome o;
       o.value = run(req, progress, token);
       o.hasValue = true;
       o.final = true;
+      o.warnings = progress.warnings();
       promise.addResult(std::move(o));
     } catch (const assess::Cancelled&) {
       Outcome o;
       o.cancelled = true;
       o.final = true;
+      o.warnings = progress.warnings();
       promise.addResult(std::move(o));
     } catch (const core::InputError& e) {
-      fail(promise, QString::fromStdString(e.diagnostics().str()));
+      fail(promise, progress, QString::fromStdString(e.diagnostics().str()));
     } catch (const std::exception& e) {
-      fail(promise, QStringLiteral("the run failed: ") + QString::fromStdString(e.what()));
+      fail(promise, progress, QStringLiteral("the run failed: ") + QString::fromStdString(e.what()));
     }
   });
 }
 }  // namespace
 
-QFuture<RollOutcome> startRoll(assess::RollRequest req, assess::CancelToken token) {
-  return startService<RollOutcome>(std::move(req), std::move(token),
+QFuture<RollOutcome> startRoll(assess::RollRequest req, assess::CancelToken token, WarningFn onWarning) {
+  return startService<RollOutcome>(std::move(req), std::move(token), std::move(onWarning),
                                    [](const auto& q, auto& p, const auto& t) { return assess::runRoll(q, p, t); });
 }
 
@@ -123,33 +141,35 @@ void RollLive::frame(double, const assess::RollFrame& fr) {
       Qt::QueuedConnection);
 }
 
-QFuture<AssessOutcome> startAssessment(assess::AssessmentRequest req, assess::CancelToken token) {
-  return QtConcurrent::run([req = std::move(req), token](QPromise<AssessOutcome>& promise) {
+QFuture<AssessOutcome> startAssessment(assess::AssessmentRequest req, assess::CancelToken token, WarningFn onWarning) {
+  return QtConcurrent::run([req = std::move(req), token, onWarning = std::move(onWarning)](QPromise<AssessOutcome>& promise) {
     promise.setProgressRange(0, 1000);
-    PromiseProgress<AssessOutcome> progress(promise, token);
+    PromiseProgress<AssessOutcome> progress(promise, token, onWarning);
     try {
       AssessOutcome o;
       o.value = assess::runAssessment(req, progress, token);
       o.hasValue = true;
       o.final = true;
+      o.warnings = progress.warnings();
       promise.addResult(std::move(o));
     } catch (const assess::Cancelled&) {
       AssessOutcome o;
       o.cancelled = true;
       o.final = true;
+      o.warnings = progress.warnings();
       promise.addResult(std::move(o));
     } catch (const core::InputError& e) {
-      fail(promise, QString::fromStdString(e.diagnostics().str()));
+      fail(promise, progress, QString::fromStdString(e.diagnostics().str()));
     } catch (const rules::CatalogueError& e) {
-      fail(promise, QString::fromStdString(e.what()));  // the rule files' own lines, as the CLI prints them
+      fail(promise, progress, QString::fromStdString(e.what()));  // the rule files' own lines, as the CLI prints them
     } catch (const std::exception& e) {
-      fail(promise, QStringLiteral("the assessment failed: ") + QString::fromStdString(e.what()));
+      fail(promise, progress, QStringLiteral("the assessment failed: ") + QString::fromStdString(e.what()));
     }
   });
 }
 
-QFuture<SweepOutcome> startSweep(assess::SweepRequest req, assess::CancelToken token) {
-  return startService<SweepOutcome>(std::move(req), std::move(token),
+QFuture<SweepOutcome> startSweep(assess::SweepRequest req, assess::CancelToken token, WarningFn onWarning) {
+  return startService<SweepOutcome>(std::move(req), std::move(token), std::move(onWarning),
                                     [](const auto& q, auto& p, const auto& t) { return assess::runSweep(q, p, t); });
 }
 

@@ -55,6 +55,9 @@ RollPage::RollPage(Project& project, QWidget* parent) : QWidget(parent), m_proje
   m_status = new QLabel(this);
   m_status->setWordWrap(true);
   outer->addWidget(m_status);
+  m_warnings = new WarningBox(this);
+  m_warnings->setObjectName(QStringLiteral("rollWarnings"));
+  outer->addWidget(m_warnings);
   m_capsize = new QLabel(this);
   m_capsize->setStyleSheet(QStringLiteral("font-weight: bold;"));
   outer->addWidget(m_capsize);
@@ -100,6 +103,7 @@ RollPage::~RollPage() {
 }
 
 QString RollPage::statusText() const { return m_status->text(); }
+QStringList RollPage::warningsShown() const { return m_warnings->warnings(); }
 
 void RollPage::setStatus(const QString& text, bool error) {
   m_status->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
@@ -145,11 +149,14 @@ bool RollPage::run(assess::CargoMode mode, const QStringList& edits, QString* er
   m_runGranular->setEnabled(false);
   m_cancel->setEnabled(true);
   m_progress->setValue(0);
+  m_warnings->clearWarnings();
   setStatus(mode == assess::CargoMode::Frozen ? tr("Running with the frozen cargo...")
                                               : tr("Running with the granular cargo (pour, settle, then roll)..."));
   m_hull->setMessage(QString());
   emit runningChanged(true);
-  m_watcher.setFuture(startRoll(std::move(req), m_token));
+  m_watcher.setFuture(startRoll(std::move(req), m_token, warningsTo(this, [this](const QString& w) {
+                                  if (m_running) m_warnings->addWarnings({w});
+                                })));
   return true;
 }
 
@@ -205,14 +212,19 @@ void RollPage::onFinished() {
   m_cancel->setEnabled(false);
   RollOutcome o;
   if (m_watcher.future().resultCount() > 0) o = m_watcher.resultAt(m_watcher.future().resultCount() - 1);
+  // the run's warnings: the sink's, then the result's (as bulkshift roll prints them), each once
+  m_warnings->addWarnings(o.warnings);
+  if (o.hasValue) m_warnings->addWarnings(toQStringList(o.value.warnings));
+  const QString count = m_warnings->countText();
+  const QString suffix = (count.isEmpty() ? QString() : QStringLiteral(", ") + count) + QStringLiteral(".");
   if (!o.error.isEmpty()) {
     setStatus(o.error, true);
   } else if (o.cancelled) {
-    setStatus(tr("Cancelled; nothing kept for this run (the roll service keeps no partial result)."));
+    setStatus(tr("Cancelled; nothing kept for this run (the roll service keeps no partial result)") + suffix);
   } else if (o.hasValue) {
     m_progress->setValue(1000);
     m_project.setResult(m_mode == assess::CargoMode::Frozen ? "roll_frozen" : "roll_granular", rollResultForProject(o.value));
-    setStatus(tr("Done in %1 s.").arg(o.value.wallSeconds, 0, 'f', 1));
+    setStatus(tr("Done in %1 s").arg(o.value.wallSeconds, 0, 'f', 1) + suffix);
   }
   emit runningChanged(false);
   emit runFinished(o.cancelled, o.error);
@@ -220,6 +232,7 @@ void RollPage::onFinished() {
 
 void RollPage::loadFromProject() {
   const bool isRoll = m_project.kind() == assess::DocumentKind::Roll;
+  if (!m_running) m_warnings->clearWarnings();
   m_runFrozen->setEnabled(isRoll && !m_running);
   m_runGranular->setEnabled(isRoll && !m_running);
   if (!isRoll) {

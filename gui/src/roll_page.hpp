@@ -23,6 +23,7 @@ namespace bulkshift::gui {
 class Project;
 class HullView;
 class SvgView;
+class WarningBox;
 
 class RollPage final : public QWidget {
   Q_OBJECT
@@ -33,6 +34,9 @@ class RollPage final : public QWidget {
   void cancel();
   bool isRunning() const { return m_running; }
   QString statusText() const;
+  /// The warnings of the last run on show beneath the status line, as the service gave them
+  /// ("path: message"; those of the ProgressSink and of RollResult::warnings, each once, in order).
+  QStringList warningsShown() const;
   /// Live views of the last run: observer samples received and frames drawn.
   int liveSamples() const { return m_liveSamples; }
   int liveFrames() const { return m_liveFrames; }
@@ -53,6 +57,7 @@ class RollPage final : public QWidget {
   QPushButton *m_runFrozen = nullptr, *m_runGranular = nullptr, *m_cancel = nullptr;
   QProgressBar* m_progress = nullptr;
   QLabel *m_stage = nullptr, *m_status = nullptr, *m_capsize = nullptr;
+  WarningBox* m_warnings = nullptr;
   HullView* m_hull = nullptr;
   SvgView* m_history = nullptr;
   QTableWidget* m_metrics = nullptr;

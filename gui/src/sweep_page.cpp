@@ -93,6 +93,9 @@ SweepPage::SweepPage(Project& project, QWidget* parent) : QWidget(parent), m_pro
   m_status->setWordWrap(true);
   m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
   outer->addWidget(m_status);
+  m_warnings = new WarningBox(this);
+  m_warnings->setObjectName(QStringLiteral("sweepWarnings"));
+  outer->addWidget(m_warnings);
   auto* split = new QSplitter(Qt::Vertical, this);
   split->setObjectName(QStringLiteral("sweepSplitter"));
   auto* plots = new QSplitter(Qt::Horizontal, split);
@@ -129,6 +132,7 @@ SweepPage::~SweepPage() {
 }
 
 QString SweepPage::statusText() const { return m_status->text(); }
+QStringList SweepPage::warningsShown() const { return m_warnings->warnings(); }
 int SweepPage::rowCount() const { return m_table->rowCount(); }
 bool SweepPage::hasResponsePlot() const { return !m_response->isEmpty() || !m_responseGranular->isEmpty(); }
 bool SweepPage::hasCriticalPlot() const { return !m_criticalPlot->isEmpty(); }
@@ -191,11 +195,14 @@ bool SweepPage::run(QString* error) {
   m_cancel->setEnabled(true);
   m_progress->setValue(0);
   m_stage->setText(tr("starting"));
+  m_warnings->clearWarnings();
   setStatus(tr("Running %1 case(s) in %2 ...")
                 .arg(req.omegas.size() * req.amplitudes.size() * req.cargoes.size())
                 .arg(QDir::toNativeSeparators(dir)));
   emit runningChanged(true);
-  m_watcher.setFuture(startSweep(std::move(req), m_token));
+  m_watcher.setFuture(startSweep(std::move(req), m_token, warningsTo(this, [this](const QString& w) {
+                                   if (m_running) m_warnings->addWarnings({w});
+                                 })));
   return true;
 }
 
@@ -211,22 +218,34 @@ void SweepPage::onFinished() {
   m_cancel->setEnabled(false);
   SweepOutcome o;
   if (m_watcher.future().resultCount() > 0) o = m_watcher.resultAt(m_watcher.future().resultCount() - 1);
+  // the sweep's warnings: the sink's, then those kept in each case's result.json (a resumed
+  // case's were said by the run that made it), each once
+  m_warnings->addWarnings(o.warnings);
+  if (o.hasValue)
+    for (const auto& row : o.value.rows)
+      if (row.result.is_object() && row.result.contains("warnings") && row.result["warnings"].is_array())
+        for (const auto& w : row.result["warnings"])
+          if (w.is_string()) m_warnings->addWarnings({QString::fromStdString(w.get<std::string>())});
+  const QString count = m_warnings->countText();
+  const QString suffix = (count.isEmpty() ? QString() : QStringLiteral(", ") + count) + QStringLiteral(".");
   if (!o.error.isEmpty()) {
     setStatus(o.error, true);
     m_stage->setText(tr("failed"));
   } else if (o.cancelled) {
-    setStatus(tr("Cancelled: the finished cases are kept in %1/cases; run again to resume.").arg(QDir::toNativeSeparators(m_runDir)));
+    setStatus(tr("Cancelled: the finished cases are kept in %1/cases; run again to resume").arg(QDir::toNativeSeparators(m_runDir)) +
+              suffix);
     m_stage->setText(tr("cancelled"));
   } else if (o.hasValue) {
     m_progress->setValue(1000);
     const nlohmann::json table = o.value.toJson();
     m_project.setResult("sweep", {{"out_dir", m_runDir.toStdString()}, {"table", table}});
     showSweep(table, m_runDir);
-    setStatus(tr("Done: %1 case(s), %2 run, %3 resumed from %4.")
+    setStatus(tr("Done: %1 case(s), %2 run, %3 resumed from %4")
                   .arg(o.value.rows.size())
                   .arg(o.value.ran)
                   .arg(o.value.resumed)
-                  .arg(QDir::toNativeSeparators(m_runDir)));
+                  .arg(QDir::toNativeSeparators(m_runDir)) +
+              suffix);
     m_stage->setText(tr("done"));
   }
   emit runningChanged(false);
@@ -265,6 +284,7 @@ void SweepPage::showSweep(const nlohmann::json& sweep, const QString& dir) {
 
 void SweepPage::loadFromProject() {
   if (m_running) return;
+  m_warnings->clearWarnings();
   const bool isRoll = m_project.kind() == assess::DocumentKind::Roll;
   m_run->setEnabled(isRoll);
   if (m_outDir->text().isEmpty() || !isRoll) {

@@ -23,6 +23,7 @@ namespace bulkshift::gui {
 
 class Project;
 class SvgView;
+class WarningBox;
 
 class SweepPage final : public QWidget {
   Q_OBJECT
@@ -38,6 +39,9 @@ class SweepPage final : public QWidget {
                bool critical = false);
   void setOutDir(const QString& dir);
   QString statusText() const;
+  /// The warnings of the last sweep on show beneath the status line, as the service gave them
+  /// ("path: message"; the ProgressSink's and those in the cases' results, each once, in order).
+  QStringList warningsShown() const;
   int rowCount() const;
   bool hasResponsePlot() const;
   bool hasCriticalPlot() const;
@@ -59,6 +63,7 @@ class SweepPage final : public QWidget {
   QPushButton *m_run = nullptr, *m_cancel = nullptr;
   QProgressBar* m_progress = nullptr;
   QLabel *m_stage = nullptr, *m_status = nullptr;
+  WarningBox* m_warnings = nullptr;
   SvgView *m_response = nullptr, *m_responseGranular = nullptr, *m_criticalPlot = nullptr;
   QTableWidget* m_table = nullptr;
   QFutureWatcher<SweepOutcome> m_watcher;

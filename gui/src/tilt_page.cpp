@@ -63,6 +63,9 @@ TiltPage::TiltPage(Project& project, QWidget* parent) : QWidget(parent), m_proje
   m_status->setWordWrap(true);
   m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
   outer->addWidget(m_status);
+  m_warnings = new WarningBox(this);
+  m_warnings->setObjectName(QStringLiteral("tiltWarnings"));
+  outer->addWidget(m_warnings);
 
   auto* split = new QSplitter(Qt::Vertical, this);
   split->setObjectName(QStringLiteral("tiltSplitter"));
@@ -117,6 +120,11 @@ bool TiltPage::isRunning() const { return m_running; }
 int TiltPage::progressValue() const { return m_progress->value(); }
 QString TiltPage::stageText() const { return m_stage->text(); }
 QString TiltPage::statusText() const { return m_status->text(); }
+QStringList TiltPage::warningsShown() const { return m_warnings->warnings(); }
+QString TiltPage::warningsSuffix() const {
+  const QString n = m_warnings->countText();
+  return n.isEmpty() ? QString() : QStringLiteral(", ") + n;
+}
 
 void TiltPage::setStatus(const QString& text, bool error) {
   m_status->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
@@ -165,6 +173,7 @@ bool TiltPage::run(const QStringList& edits, QString* error) {
   m_particles->setAngle(0.0);
   m_particles->setCaption(tr("filling the box..."));
   m_table->setRowCount(0);
+  m_warnings->clearWarnings();
   showLivePlot();
   m_progress->setValue(0);
   m_stage->setText(tr("starting"));
@@ -173,7 +182,10 @@ bool TiltPage::run(const QStringList& edits, QString* error) {
   m_run->setEnabled(false);
   m_cancel->setEnabled(true);
   emit runningChanged(true);
-  m_watcher.setFuture(startTilt(std::move(req), m_token));
+  // warnings as they come (the case's are said before the pour), and with every outcome
+  m_watcher.setFuture(startTilt(std::move(req), m_token, warningsTo(this, [this](const QString& w) {
+                                  if (m_running) m_warnings->addWarnings({w});
+                                })));
   return true;
 }
 
@@ -224,7 +236,9 @@ void TiltPage::showLivePlot() {
 
 void TiltPage::onResult(int index) {
   const TiltOutcome o = m_watcher.resultAt(index);
+  m_warnings->addWarnings(o.warnings);
   if (!o.hasValue) return;
+  m_warnings->addWarnings(toQStringList(o.value.warnings));
   m_result = o.value;
   // finished seeds' live curves give way to their results
   for (auto it = m_live.begin(); it != m_live.end();) it = it->first < o.value.seeds.size() ? m_live.erase(it) : std::next(it);
@@ -239,6 +253,9 @@ void TiltPage::onFinished() {
   TiltOutcome last;
   const auto n = m_watcher.future().resultCount();
   if (n > 0) last = m_watcher.resultAt(n - 1);
+  // the run's warnings: the sink's, then the result's (the same ones, mostly), each once
+  m_warnings->addWarnings(last.warnings);
+  if (last.hasValue) m_warnings->addWarnings(toQStringList(last.value.warnings));
   if (!last.error.isEmpty()) {
     setStatus(last.error, true);
     m_stage->setText(tr("failed"));
@@ -249,8 +266,9 @@ void TiltPage::onFinished() {
     showResult(last.value, false);
     m_project.setResult("tilt", last.value.toJson());
     const auto done = last.value.seeds.size();
-    setStatus(last.cancelled ? tr("Cancelled: %1 of %2 seed(s) finished and kept.").arg(done).arg(m_seedCount)
-                             : tr("Done: %1 seed(s).").arg(done));
+    setStatus((last.cancelled ? tr("Cancelled: %1 of %2 seed(s) finished and kept").arg(done).arg(m_seedCount)
+                              : tr("Done: %1 seed(s)").arg(done)) +
+              warningsSuffix() + QStringLiteral("."));
     m_stage->setText(last.cancelled ? tr("cancelled") : tr("done"));
     if (!last.cancelled) m_progress->setValue(1000);
   }
@@ -294,6 +312,7 @@ void TiltPage::loadFromProject() {
   if (m_running) return;
   m_result.reset();
   m_table->setRowCount(0);
+  m_warnings->clearWarnings();
   m_particles->setSnapshot(std::nullopt, m_motionSpeed);
   m_progress->setValue(0);
   m_stage->clear();
@@ -324,9 +343,11 @@ void TiltPage::loadFromProject() {
       m_result = assess::tiltResultFromJson(*it);
       showResult(*m_result, false);
       m_particles->setCaption(tr("saved result: particle snapshots are not stored in the project; run again to see them"));
-      setStatus(tr("Result read back from the project: %1 seed(s)%2.")
+      m_warnings->addWarnings(toQStringList(m_result->warnings));  // kept in the result
+      setStatus(tr("Result read back from the project: %1 seed(s)%2%3.")
                     .arg(m_result->seeds.size())
-                    .arg(m_result->complete ? QString() : tr(", incomplete (cancelled)")));
+                    .arg(m_result->complete ? QString() : tr(", incomplete (cancelled)"))
+                    .arg(warningsSuffix()));
     } catch (const core::InputError& e) {
       setStatus(QString::fromStdString(e.diagnostics().str()), true);
     }

@@ -25,6 +25,7 @@ namespace bulkshift::gui {
 class Project;
 class ParticleView;
 class SvgView;
+class WarningBox;
 
 class TiltPage final : public QWidget {
   Q_OBJECT
@@ -44,6 +45,9 @@ class TiltPage final : public QWidget {
   int progressValue() const;  ///< 0..1000
   QString stageText() const;
   QString statusText() const;
+  /// The warnings on show beneath the status line, as the service gave them ("path: message";
+  /// those of the ProgressSink and of the result's `warnings`, each once, in order).
+  QStringList warningsShown() const;
   /// The result on show (last run, or read back from the project).
   const std::optional<assess::TiltResult>& result() const { return m_result; }
   QTableWidget* anglesTable() const { return m_table; }
@@ -66,12 +70,15 @@ class TiltPage final : public QWidget {
   void showLivePlot();
   void loadFromProject();
   void setStatus(const QString& text, bool error = false);
+  /// ", 2 warnings" for the status line ("" if none).
+  QString warningsSuffix() const;
   Project& m_project;
   QPushButton *m_run = nullptr, *m_cancel = nullptr;
   QSpinBox* m_seeds = nullptr;
   QLineEdit* m_sets = nullptr;
   QProgressBar* m_progress = nullptr;
   QLabel *m_stage = nullptr, *m_status = nullptr;
+  WarningBox* m_warnings = nullptr;
   ParticleView* m_particles = nullptr;
   SvgView* m_plot = nullptr;
   QTableWidget* m_table = nullptr;

@@ -12,6 +12,50 @@ namespace bulkshift::gui {
 
 QColor keColor(double t) { return QColor(QString::fromStdString(rules::svg::redToBlue(std::clamp(t, 0.0, 1.0)))); }
 
+// ---- WarningBox ------------------------------------------------------------------------
+
+WarningBox::WarningBox(QWidget* parent) : QPlainTextEdit(parent) {
+  setReadOnly(true);
+  setTextInteractionFlags(Qt::TextSelectableByMouse | Qt::TextSelectableByKeyboard);
+  setLineWrapMode(QPlainTextEdit::WidgetWidth);
+  setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  setStyleSheet(QStringLiteral("color: #806000;"));  // the Condition page's warning colour
+  setToolTip(tr("The warnings of the last run, as the CLI prints them (bulkshift: warning: ...), each once"));
+  setVisible(false);
+}
+
+QSize WarningBox::sizeHint() const {
+  // up to about five lines of text, then it scrolls
+  const int h = fontMetrics().lineSpacing() * 5 + 2 * frameWidth() + static_cast<int>(2 * document()->documentMargin()) + 4;
+  return {QPlainTextEdit::sizeHint().width(), h};
+}
+
+void WarningBox::addWarnings(const QStringList& warnings) {
+  bool added = false;
+  for (const auto& w : warnings) {
+    if (w.isEmpty() || m_warnings.contains(w)) continue;
+    m_warnings << w;
+    appendPlainText(tr("warning: ") + w);
+    added = true;
+  }
+  if (added) {
+    moveCursor(QTextCursor::Start);
+    setVisible(true);
+  }
+}
+
+void WarningBox::clearWarnings() {
+  m_warnings.clear();
+  clear();
+  setVisible(false);
+}
+
+QString WarningBox::countText() const {
+  const auto n = m_warnings.size();
+  if (n == 0) return {};
+  return n == 1 ? tr("1 warning") : tr("%1 warnings").arg(n);
+}
+
 // ---- ParticleView ----------------------------------------------------------------------
 
 ParticleView::ParticleView(QWidget* parent) : QWidget(parent) {

@@ -1,8 +1,10 @@
 #pragma once
 // The custom views: the particles in the tilting box (QPainter), a plot or picture drawn
-// from an SVG string (QtSvg, the same SVG the reports carry), and the hull section with
-// its waterline and hold (QPainter).
+// from an SVG string (QtSvg, the same SVG the reports carry), the hull section with
+// its waterline and hold (QPainter), and the warnings of a run.
 #include <QPixmap>
+#include <QPlainTextEdit>
+#include <QStringList>
 #include <QSvgRenderer>
 #include <QWidget>
 
@@ -87,6 +89,27 @@ class HullView final : public QWidget {
   std::optional<core::Vec2> m_com;
   std::shared_ptr<const assess::RollFrame> m_frame;
   QString m_message;
+};
+
+/// The warnings of a run, read-only and in full (wrapped, selectable), one paragraph each as
+/// the Condition page lists them ("warning: path: message", the CLI's "bulkshift: warning:"
+/// lines); identical warnings once, in the order they came. Hidden while there are none.
+class WarningBox final : public QPlainTextEdit {
+  Q_OBJECT
+ public:
+  explicit WarningBox(QWidget* parent = nullptr);
+  /// Adds those of `warnings` not on show yet, in order, and shows the box if any.
+  void addWarnings(const QStringList& warnings);
+  /// Empties and hides the box.
+  void clearWarnings();
+  /// The warnings on show, as the service gave them (without the "warning: " before each).
+  const QStringList& warnings() const { return m_warnings; }
+  /// "" (none), "1 warning", "3 warnings": for the pages' status lines.
+  QString countText() const;
+  QSize sizeHint() const override;
+
+ private:
+  QStringList m_warnings;
 };
 
 /// "#rrggbb" of rules::svg::redToBlue as a QColor.

@@ -1,7 +1,8 @@
 // bulkshift-gui: QTest of the window over the real assess services (QT_QPA_PLATFORM=offscreen):
 // open an example, edit a field and see its validation, a malformed file changes nothing,
 // a short tilt shows progress and a result while the window keeps repainting, cancel stops
-// a run within 1 s, the results persist with the project, the report exports.
+// a run within 1 s, the results persist with the project, the report exports, a run's
+// warnings are shown (each once) and a clean run shows none.
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLineEdit>
@@ -22,6 +23,7 @@
 #include "roll_page.hpp"
 #include "sweep_page.hpp"
 #include "tilt_page.hpp"
+#include "views.hpp"
 
 using namespace bulkshift::gui;
 
@@ -29,6 +31,12 @@ namespace {
 QString example(const char* rel) { return QStringLiteral(BULKSHIFT_SOURCE_DIR "/examples/") + QString::fromLatin1(rel); }
 // One seed, tilted to 12 degrees: the pour and a few steps (a couple of seconds).
 const QStringList kShort{QStringLiteral("/tilt/seeds=1"), QStringLiteral("/tilt/max_angle_deg=12")};
+// Continuous at 10 deg/s with the moved-speed floor off: a 0.5 deg window lasts 0.05 s, too
+// short (assess::windowSpeedWarning, said by every seed); two seeds, tilted to 2 degrees.
+const QStringList kWarned{QStringLiteral("/tilt/seeds=2"), QStringLiteral("/tilt/protocol=continuous"),
+                          QStringLiteral("/tilt/rate_deg_per_s=10"), QStringLiteral("/tilt/criteria={\"moved_speed_sqrt_gd\": 0}"),
+                          QStringLiteral("/tilt/max_angle_deg=2")};
+const QString kWindowWarning = QStringLiteral("/tilt/sample_deg: at 10 deg/s a window of 0.5 deg lasts 0.05 s");
 }  // namespace
 
 class MainWindowTest final : public QObject {
@@ -155,6 +163,13 @@ class MainWindowTest final : public QObject {
     QCOMPARE(page->anglesTable()->item(0, 0)->text(), QStringLiteral("1"));
     QVERIFY(w->project().results().contains("tilt"));
     QVERIFY(w->project().isDirty());
+    // a clean run: no warnings, none on show
+    QCOMPARE(page->statusText(), QStringLiteral("Done: 1 seed(s)."));
+    QVERIFY2(page->warningsShown().isEmpty(), qPrintable(page->warningsShown().join(" | ")));
+    auto* box = page->findChild<WarningBox*>(QStringLiteral("tiltWarnings"));
+    QVERIFY(box);
+    QVERIFY(!box->isVisible());
+    QVERIFY(box->toPlainText().isEmpty());
   }
 
   void resultsPersistWithTheProject() {
@@ -288,6 +303,59 @@ class MainWindowTest final : public QObject {
       error = finished.at(1).at(1).toString();
     }
     QVERIFY2(error.contains(QStringLiteral("/holds/0/fill/mass_t: expected at most the hold's volume")), qPrintable(error));
+  }
+
+  void tiltShowsTheRunsWarningsOnce() {
+    QString error;
+    QVERIFY2(w->openFile(example("quick-tilt.json"), &error), qPrintable(error));
+    w->showPage(MainWindow::Tilt);
+    TiltPage* page = w->tiltPage();
+    auto* box = page->findChild<WarningBox*>(QStringLiteral("tiltWarnings"));
+    QVERIFY(box);
+    QVERIFY(!box->isVisible());
+    QSignalSpy finished(page, &TiltPage::runFinished);
+    QVERIFY2(page->run(kWarned, &error), qPrintable(error));
+    // said before the pour, shown while the run goes on
+    QTRY_VERIFY_WITH_TIMEOUT(!page->warningsShown().isEmpty(), 30000);
+    QVERIFY(page->isRunning());
+    QVERIFY(box->isVisible());
+    // the second seed has said it again (and the first seed's result carries it): then stop
+    QTRY_VERIFY_WITH_TIMEOUT(!page->isRunning() || page->stageText().startsWith(QStringLiteral("seed 2/2")), 120000);
+    page->cancel();
+    if (page->isRunning()) QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.count(), 1);
+    QVERIFY2(finished.at(0).at(1).toString().isEmpty(), qPrintable(finished.at(0).at(1).toString()));
+    QVERIFY(page->result().has_value());
+    QVERIFY2(!page->result()->seeds.empty(), "the first seed finished");
+    QVERIFY2(!page->result()->warnings.empty(), "the result keeps the warning");
+    // once, in full, in the box beneath the status line; the status line counts it
+    const QStringList shown = page->warningsShown();
+    QCOMPARE(shown.size(), 1);
+    QVERIFY2(shown[0].startsWith(kWindowWarning), qPrintable(shown[0]));
+    QVERIFY2(shown[0].endsWith(QStringLiteral("(docs/tilting-test.md, \"Window and rate\")")), qPrintable(shown[0]));
+    QCOMPARE(shown[0], QString::fromStdString(page->result()->warnings.at(0)));
+    QVERIFY(box->isVisible());
+    QVERIFY(box->isReadOnly());
+    QCOMPARE(box->toPlainText(), QStringLiteral("warning: ") + shown[0]);
+    QVERIFY2(page->statusText().endsWith(QStringLiteral(", 1 warning.")), qPrintable(page->statusText()));
+    // kept in the result: read back with the project
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("warned.bsproj.json"));
+    QVERIFY2(w->saveTo(path, &error), qPrintable(error));
+    QVERIFY2(w->openFile(example("quick-tilt.json"), &error), qPrintable(error));
+    QVERIFY(page->warningsShown().isEmpty());
+    QVERIFY(!box->isVisible());
+    QVERIFY2(w->openFile(path, &error), qPrintable(error));
+    QCOMPARE(page->warningsShown(), shown);
+    QVERIFY(box->isVisible());
+    // the next run starts with none on show (the clean case, stopped at once)
+    QVERIFY2(page->run(kShort, &error), qPrintable(error));
+    QVERIFY(page->warningsShown().isEmpty());
+    page->cancel();
+    QVERIFY(finished.wait(30000));
+    QVERIFY(page->warningsShown().isEmpty());
+    QVERIFY(!box->isVisible());
+    QVERIFY2(!page->statusText().contains(QStringLiteral("warning")), qPrintable(page->statusText()));
   }
 
   void cancelStopsARunWithinOneSecond() {
