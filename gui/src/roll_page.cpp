@@ -215,8 +215,7 @@ void RollPage::onFinished() {
   // the run's warnings: the sink's, then the result's (as bulkshift roll prints them), each once
   m_warnings->addWarnings(o.warnings);
   if (o.hasValue) m_warnings->addWarnings(toQStringList(o.value.warnings));
-  const QString count = m_warnings->countText();
-  const QString suffix = (count.isEmpty() ? QString() : QStringLiteral(", ") + count) + QStringLiteral(".");
+  const QString suffix = m_warnings->statusSuffix() + QStringLiteral(".");
   if (!o.error.isEmpty()) {
     setStatus(o.error, true);
   } else if (o.cancelled) {

@@ -226,8 +226,7 @@ void SweepPage::onFinished() {
       if (row.result.is_object() && row.result.contains("warnings") && row.result["warnings"].is_array())
         for (const auto& w : row.result["warnings"])
           if (w.is_string()) m_warnings->addWarnings({QString::fromStdString(w.get<std::string>())});
-  const QString count = m_warnings->countText();
-  const QString suffix = (count.isEmpty() ? QString() : QStringLiteral(", ") + count) + QStringLiteral(".");
+  const QString suffix = m_warnings->statusSuffix() + QStringLiteral(".");
   if (!o.error.isEmpty()) {
     setStatus(o.error, true);
     m_stage->setText(tr("failed"));

@@ -121,10 +121,6 @@ int TiltPage::progressValue() const { return m_progress->value(); }
 QString TiltPage::stageText() const { return m_stage->text(); }
 QString TiltPage::statusText() const { return m_status->text(); }
 QStringList TiltPage::warningsShown() const { return m_warnings->warnings(); }
-QString TiltPage::warningsSuffix() const {
-  const QString n = m_warnings->countText();
-  return n.isEmpty() ? QString() : QStringLiteral(", ") + n;
-}
 
 void TiltPage::setStatus(const QString& text, bool error) {
   m_status->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
@@ -268,7 +264,7 @@ void TiltPage::onFinished() {
     const auto done = last.value.seeds.size();
     setStatus((last.cancelled ? tr("Cancelled: %1 of %2 seed(s) finished and kept").arg(done).arg(m_seedCount)
                               : tr("Done: %1 seed(s)").arg(done)) +
-              warningsSuffix() + QStringLiteral("."));
+              m_warnings->statusSuffix() + QStringLiteral("."));
     m_stage->setText(last.cancelled ? tr("cancelled") : tr("done"));
     if (!last.cancelled) m_progress->setValue(1000);
   }
@@ -347,7 +343,7 @@ void TiltPage::loadFromProject() {
       setStatus(tr("Result read back from the project: %1 seed(s)%2%3.")
                     .arg(m_result->seeds.size())
                     .arg(m_result->complete ? QString() : tr(", incomplete (cancelled)"))
-                    .arg(warningsSuffix()));
+                    .arg(m_warnings->statusSuffix()));
     } catch (const core::InputError& e) {
       setStatus(QString::fromStdString(e.diagnostics().str()), true);
     }

@@ -70,8 +70,6 @@ class TiltPage final : public QWidget {
   void showLivePlot();
   void loadFromProject();
   void setStatus(const QString& text, bool error = false);
-  /// ", 2 warnings" for the status line ("" if none).
-  QString warningsSuffix() const;
   Project& m_project;
   QPushButton *m_run = nullptr, *m_cancel = nullptr;
   QSpinBox* m_seeds = nullptr;

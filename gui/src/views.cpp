@@ -50,10 +50,10 @@ void WarningBox::clearWarnings() {
   setVisible(false);
 }
 
-QString WarningBox::countText() const {
+QString WarningBox::statusSuffix() const {
   const auto n = m_warnings.size();
   if (n == 0) return {};
-  return n == 1 ? tr("1 warning") : tr("%1 warnings").arg(n);
+  return n == 1 ? tr(", 1 warning") : tr(", %1 warnings").arg(n);
 }
 
 // ---- ParticleView ----------------------------------------------------------------------

@@ -104,8 +104,8 @@ class WarningBox final : public QPlainTextEdit {
   void clearWarnings();
   /// The warnings on show, as the service gave them (without the "warning: " before each).
   const QStringList& warnings() const { return m_warnings; }
-  /// "" (none), "1 warning", "3 warnings": for the pages' status lines.
-  QString countText() const;
+  /// "" (none), ", 1 warning", ", 3 warnings": appended to the pages' status lines.
+  QString statusSuffix() const;
   QSize sizeHint() const override;
 
  private:
