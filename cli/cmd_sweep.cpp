@@ -29,6 +29,7 @@ void defineSweep(CommandOptions& opts) {
       ("jobs", po::value<int>()->value_name("N")->default_value(1), "cases run at the same time (one thread each)")
       ("critical-amplitude", po::bool_switch(), "also find the critical wave amplitude at every frequency (M3)")
       ("resume", po::bool_switch(), "continue an interrupted sweep in --out (a sweep always does: finished cases are read back, not rerun)")
+      ("tabulate", po::bool_switch(), "run nothing: write the table and plots of the cases already finished in --out (the others are \"pending\")")
       ("set", po::value<std::vector<std::string>>()->value_name("POINTER=VALUE")->composing(),
        "edit the case before it is read (repeatable)")
       ("json", po::value<std::string>()->value_name("FILE"), "also write sweep.json to FILE");
@@ -81,6 +82,8 @@ int runSweep(const po::variables_map& vm) {
   req.jobs = checkInteger("jobs", vm["jobs"].as<int>(), 1);
   req.criticalAmplitude = vm["critical-amplitude"].as<bool>();
   req.checkpointInterval = checkpointInterval(vm);
+  req.tabulateOnly = vm["tabulate"].as<bool>();
+  if (req.tabulateOnly && vm["resume"].as<bool>()) throw UsageError("--tabulate runs nothing: it cannot be given with --resume");
 
   // One process alone, or (started by mpirun/srun in an MPI build) one rank of several: the
   // service spreads the cases and rank 0 writes the table; the other ranks print nothing.
@@ -104,16 +107,24 @@ int runSweep(const po::variables_map& vm) {
     }
   }
   if (group.rank() != 0) return kExitOk;
-  std::printf("sweep: %zu cases (%d run, %d resumed)", r.rows.size(), r.ran, r.resumed);
+  if (req.tabulateOnly)
+    std::printf("sweep: %zu cases (%d finished, %d pending; tabulated, none run)", r.rows.size(), r.resumed, r.pending());
+  else
+    std::printf("sweep: %zu cases (%d run, %d resumed)", r.rows.size(), r.ran, r.resumed);
   if (r.continued > 0) std::printf(", %d of those run continued from a checkpoint", r.continued);
   if (group.size() > 1) std::printf(" on %d MPI ranks", group.size());
   std::printf(", %s\n", args.casePath.c_str());
   std::printf("%-9s %8s %9s %10s %10s %9s %s\n", "cargo", "w", "A", "peak", "mean amp", "bias", "capsize");
   for (const auto& row : r.rows) {
     const auto& j = row.result;
+    const char* cargo = row.cargo == assess::CargoMode::Granular ? "granular" : "frozen";
+    if (!row.done()) {
+      std::printf("%-9s %8.4g %9.4g %10s %10s %9s %s\n", cargo, row.omega, row.amplitude, "-", "-", "-", "pending");
+      continue;
+    }
     auto d = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : std::nan(""); };
-    std::printf("%-9s %8.4g %9.4g %10.2f %10.2f %9.2f %s\n", row.cargo == assess::CargoMode::Granular ? "granular" : "frozen",
-                row.omega, row.amplitude, d("max_abs_roll_deg"), d("mean_roll_amplitude_deg"), d("roll_bias_deg"),
+    std::printf("%-9s %8.4g %9.4g %10.2f %10.2f %9.2f %s\n", cargo, row.omega, row.amplitude, d("max_abs_roll_deg"),
+                d("mean_roll_amplitude_deg"), d("roll_bias_deg"),
                 j.value("capsized", false) ? ("at " + std::to_string(d("capsize_time_s")) + " s").c_str() : "no");
   }
   std::printf("table     %s\n", (std::filesystem::path(args.outDir) / "sweep.csv").string().c_str());

@@ -126,6 +126,11 @@ std::string LinePlot::render() const {
     if (d.empty()) continue;
     o << "<path d=\"" << d << "\" fill=\"none\" stroke=\"" << s.color << "\" stroke-width=\"1.6\""
       << (s.dashed ? " stroke-dasharray=\"5 3\"" : "") << "/>\n";
+    if (s.points)
+      for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k)
+        if (std::isfinite(s.x[k]) && std::isfinite(s.y[k]))
+          o << "<circle cx=\"" << num(X(s.x[k])) << "\" cy=\"" << num(Y(s.y[k])) << "\" r=\"2.5\" fill=\"" << s.color
+            << "\"/>\n";
   }
   double ly = T + 14;
   for (const auto& s : series) {

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -145,4 +146,93 @@ TEST(ExeSweepInterrupt, CheckpointOfAnotherCaseDocumentIsNotContinued) {
     const auto j = nlohmann::json::parse(exe::slurp(e.path() / "result.json"));
     EXPECT_NEAR(j["duration_s"].get<double>(), 601.0, 0.01) << e.path();
   }
+}
+
+// `--tabulate` runs nothing and writes the table and plots of what is finished: with two of
+// the six cases missing they are "pending" rows (empty CSV fields, nulls, "complete": false),
+// the finished rows are the uninterrupted sweep's lines, and no case is started; with every
+// case there, the folder is byte for byte the uninterrupted sweep's. A case made from another
+// case document counts as pending, as a sweep would run it again.
+TEST(ExeSweepTabulate, TablesTheFinishedCasesAndRunsNothing) {
+  exe::Sandbox s("sweep");
+  const exe::Outcome whole = sweeptest::runProgram(s.dir(), sweepArgs("whole"));
+  ASSERT_EQ(whole.code, 0) << whole.err;
+  const std::string wholeCsv = exe::slurp(s.dir() / "whole/sweep.csv");
+  // A table has no "nan": not applicable (no capsize) is an empty field.
+  EXPECT_EQ(wholeCsv.find("nan", wholeCsv.find('\n')), std::string::npos) << wholeCsv;  // the header has "dominant"
+  EXPECT_NE(wholeCsv.find(",0,,"), std::string::npos) << wholeCsv;  // not capsized, no capsize time
+  EXPECT_NE(exe::slurp(s.dir() / "whole/sweep.json").find("\"complete\": true"), std::string::npos);
+  ASSERT_TRUE(fs::exists(s.dir() / "whole/response_A0.01.svg"));
+  ASSERT_TRUE(fs::exists(s.dir() / "whole/response_A0.005.svg"));
+
+  const fs::path part = s.dir() / "part";
+  fs::create_directories(part / "cases");
+  const std::vector<std::string> missing{"frozen_A0.005_w4.2", "frozen_A0.01_w4"};
+  for (const auto& e : fs::directory_iterator(s.dir() / "whole/cases")) {
+    const std::string name = e.path().filename().string();
+    if (std::find(missing.begin(), missing.end(), name) == missing.end())
+      fs::copy(e.path(), part / "cases" / name, fs::copy_options::recursive);
+  }
+  ASSERT_EQ(sweeptest::finishedCases(part), 4);
+
+  const exe::Outcome tab = sweeptest::runProgram(s.dir(), sweepArgs("part", {"--tabulate"}));
+  ASSERT_EQ(tab.code, 0) << tab.err;
+  EXPECT_NE(tab.out.find("6 cases (4 finished, 2 pending; tabulated, none run)"), std::string::npos) << tab.out;
+  EXPECT_EQ(sweeptest::finishedCases(part), 4);
+  for (const auto& m : missing) EXPECT_FALSE(fs::exists(part / "cases" / m)) << m << ": a case was started";
+  // Line by line: the finished rows are the whole sweep's, the missing ones pending.
+  auto lines = [](const std::string& text) {
+    std::vector<std::string> v;
+    std::size_t a = 0;
+    for (std::size_t b; (b = text.find('\n', a)) != std::string::npos; a = b + 1) v.push_back(text.substr(a, b - a));
+    return v;
+  };
+  const auto w = lines(wholeCsv), p = lines(exe::slurp(part / "sweep.csv"));
+  ASSERT_EQ(p.size(), w.size());
+  ASSERT_EQ(p.size(), 7u);
+  EXPECT_EQ(p[0], w[0]);
+  int pending = 0;
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    if (p[k].find(",pending,") != std::string::npos) {
+      ++pending;
+      EXPECT_EQ(p[k].substr(p[k].size() - 9), ",,,,,,,,,") << p[k];
+      EXPECT_TRUE(p[k].rfind("frozen,4,0.01,", 0) == 0 || p[k].rfind("frozen,4.2,0.005,", 0) == 0) << p[k];
+    } else {
+      EXPECT_EQ(p[k], w[k]);
+    }
+  }
+  EXPECT_EQ(pending, 2);
+  const auto j = nlohmann::json::parse(exe::slurp(part / "sweep.json"));
+  EXPECT_EQ(j["complete"], false);
+  EXPECT_EQ(j["pending_cases"], 2);
+  int nulls = 0;
+  for (const auto& c : j["cases"])
+    if (c["status"] == "pending") nulls += c["max_abs_roll_deg"].is_null() && c["mean_roll_amplitude_deg"].is_null();
+  EXPECT_EQ(nulls, 2);
+
+  // The two missing cases come in (one made from another case document first: pending still).
+  fs::copy(s.dir() / "whole/cases" / missing[0], part / "cases" / missing[0], fs::copy_options::recursive);
+  {
+    auto r = nlohmann::json::parse(exe::slurp(s.dir() / "whole/cases" / missing[1] / "result.json"));
+    r["case_document"]["roll"]["duration_s"] = 601;
+    fs::create_directories(part / "cases" / missing[1]);
+    std::ofstream(part / "cases" / missing[1] / "result.json") << r.dump(1);
+  }
+  const exe::Outcome again = sweeptest::runProgram(s.dir(), sweepArgs("part", {"--tabulate"}));
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("6 cases (5 finished, 1 pending; tabulated, none run)"), std::string::npos) << again.out;
+  fs::remove_all(part / "cases" / missing[1]);
+  fs::copy(s.dir() / "whole/cases" / missing[1], part / "cases" / missing[1], fs::copy_options::recursive);
+  const exe::Outcome all = sweeptest::runProgram(s.dir(), sweepArgs("part", {"--tabulate"}));
+  ASSERT_EQ(all.code, 0) << all.err;
+  EXPECT_NE(all.out.find("6 cases (6 finished, 0 pending; tabulated, none run)"), std::string::npos) << all.out;
+  sweeptest::expectSameSweep(s.dir() / "whole", part);
+
+  // Nothing to tabulate, and --tabulate with --resume: usage errors, exit 2.
+  const exe::Outcome none = sweeptest::runProgram(s.dir(), sweepArgs("nowhere", {"--tabulate"}));
+  EXPECT_EQ(none.code, 2) << none.err;
+  EXPECT_NE(none.err.find("nothing to tabulate"), std::string::npos) << none.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "nowhere"));
+  const exe::Outcome both = sweeptest::runProgram(s.dir(), sweepArgs("part", {"--tabulate", "--resume"}));
+  EXPECT_EQ(both.code, 2) << both.err;
 }

@@ -115,7 +115,46 @@ double first(const nlohmann::json& j, const char* k) {
 
 const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
 
+/// A CSV field: the number in `format`, or empty where there is none (NaN: not applicable, as
+/// the capsize time of a roll that did not capsize, or a pending case).
+std::string csvNum(double x, const char* format) {
+  if (!std::isfinite(x)) return "";
+  char b[48];
+  std::snprintf(b, sizeof b, format, x);
+  return b;
+}
+
+constexpr const char* kOmegaAxis = "wave frequency (rad/s)";
+constexpr const char* kResponseKey = " (solid: mean amplitude, dashed: absolute peak)";
+
+svg::LinePlot plot(std::string title, std::string xLabel, std::string yLabel) {
+  svg::LinePlot p;
+  p.title = std::move(title);
+  p.xLabel = std::move(xLabel);
+  p.yLabel = std::move(yLabel);
+  return p;
+}
+
+/// The mean amplitude and the absolute peak against w of one cargo at one amplitude, with a
+/// marker at each case (a pending case is a gap).
+void responseSeries(const std::vector<SweepRow>& rows, CargoMode c, double a, svg::Series& mean, svg::Series& peak) {
+  peak.label = "";
+  peak.dashed = true;
+  mean.points = peak.points = true;
+  for (const auto& r : rows)
+    if (r.cargo == c && r.amplitude == a) {
+      mean.x.push_back(r.omega);
+      peak.x.push_back(r.omega);
+      mean.y.push_back(field(r.result, "mean_roll_amplitude_deg"));
+      peak.y.push_back(field(r.result, "max_abs_roll_deg"));
+    }
+}
+
 }  // namespace
+
+int SweepResult::pending() const {
+  return static_cast<int>(std::count_if(rows.begin(), rows.end(), [](const SweepRow& r) { return !r.done(); }));
+}
 
 nlohmann::json SweepResult::toJson() const {
   // Results only: how many cases this invocation ran or read back (ran, resumed) is not part
@@ -123,6 +162,8 @@ nlohmann::json SweepResult::toJson() const {
   // uninterrupted local run.
   nlohmann::json j;
   j["schema"] = "bulkshift.sweep-result/1";
+  j["complete"] = complete();
+  j["pending_cases"] = pending();
   auto& rs = j["cases"] = nlohmann::json::array();
   for (const auto& r : rows) {
     nlohmann::json c;
@@ -130,10 +171,11 @@ nlohmann::json SweepResult::toJson() const {
     c["omega_rad_per_s"] = r.omega;
     c["amplitude_m"] = r.amplitude;
     c["folder"] = "cases/" + r.name;
+    c["status"] = r.done() ? "done" : "pending";
     for (const char* k : {"max_abs_roll_deg", "mean_roll_amplitude_deg", "roll_bias_deg", "capsized", "capsize_time_s",
                           "dominant_frequencies_rad_per_s", "cargo_com_shift_m", "energy_residual_fraction",
                           "m3_critical_amplitude"})
-      c[k] = r.result.contains(k) ? r.result[k] : nullptr;
+      c[k] = r.done() && r.result.contains(k) ? r.result[k] : nullptr;
     rs.push_back(c);
   }
   return j;
@@ -175,6 +217,15 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
   sets.push_back("/solver/threads=1");
   (void)loadRollCase(req.casePath, sets);
   const fs::path dir(req.outDir);
+  if (req.tabulateOnly) {
+    std::error_code ec;
+    if (!fs::is_directory(dir / "cases", ec)) {
+      core::Diagnostics d;
+      d.error("--out", req.outDir + ": no cases/ folder there, nothing to tabulate (expected the folder of an earlier "
+                       "sweep, holding its cases/<name>/result.json)");
+      throw core::InputError(d);
+    }
+  }
   // Only rank 0 writes into the sweep folder itself (the table and plots); each case folder
   // is its rank's, made ready by runRoll.
   if (rank == 0) prepareOutputDir(dir, progress);
@@ -204,7 +255,7 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
         // here, before the collective below.
         RollRequest q = loadRollCase(req.casePath, s);
         q.outDir = (dir / "cases" / r.name).string();
-        if (static_cast<int>(k % static_cast<std::size_t>(ranks)) == rank) {
+        if (!req.tabulateOnly && static_cast<int>(k % static_cast<std::size_t>(ranks)) == rank) {
           const nlohmann::json done = readResult(dir / "cases" / r.name / "result.json");
           r.resumed = done.is_object() && done.contains("case_document") && done["case_document"] == q.document;
           // An unfinished case: a cancel leaves its checkpoint in its folder, and a case
@@ -277,17 +328,20 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
     for (auto& t : pool) t.join();
   }
   // Every rank has finished (or stopped) its cases: agree on the outcome. 2 a case failed,
-  // 1 cancelled, 0 done.
-  if (cancel.cancelled()) cancelled = true;
-  const int status = group.maxOver(error ? 2 : cancelled ? 1 : 0);
-  const int ranAll = group.sumOver(ranHere);
-  const int continuedAll = group.sumOver(continuedHere);
-  if (error) std::rethrow_exception(error);
-  if (status == 2) throw core::RunError("sweep: a case failed on another rank (its message is on that rank's output)");
-  if (status == 1) throw Cancelled{};
-  out.ran = ranAll;
-  out.continued = continuedAll;
-  out.resumed = static_cast<int>(out.rows.size()) - ranAll;
+  // 1 cancelled, 0 done. (Tabulating runs nothing and needs no agreement: rank 0 reads.)
+  if (req.tabulateOnly) {
+    if (rank != 0) return out;
+  } else {
+    if (cancel.cancelled()) cancelled = true;
+    const int status = group.maxOver(error ? 2 : cancelled ? 1 : 0);
+    const int ranAll = group.sumOver(ranHere);
+    const int continuedAll = group.sumOver(continuedHere);
+    if (error) std::rethrow_exception(error);
+    if (status == 2) throw core::RunError("sweep: a case failed on another rank (its message is on that rank's output)");
+    if (status == 1) throw Cancelled{};
+    out.ran = ranAll;
+    out.continued = continuedAll;
+  }
   if (rank != 0) {
     for (std::size_t k : mine) out.rows[k].result = readResult(dir / "cases" / out.rows[k].name / "result.json");
     return out;
@@ -296,9 +350,18 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
   // Rank 0: every result from its result.json, whoever ran it and whenever (this run, an
   // earlier interrupted one, another rank), so that the table is built from the same bytes
   // in every case. Another rank's file may take a moment to show on a network filesystem.
-  for (auto& r : out.rows) {
+  // Tabulating, a case is done when its result.json is there and from this case document
+  // (as a sweep would resume it); any other is pending.
+  for (std::size_t k = 0; k < out.rows.size(); ++k) {
+    SweepRow& r = out.rows[k];
     const fs::path file = dir / "cases" / r.name / "result.json";
     r.result = readResult(file);
+    if (req.tabulateOnly) {
+      if (!r.result.is_object() || !r.result.contains("case_document") ||
+          r.result["case_document"] != requests[k].document)
+        r.result = nullptr;
+      continue;
+    }
     for (int waited = 0; !r.result.is_object() && ranks > 1 && waited < 300; ++waited) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       r.result = readResult(file);
@@ -307,14 +370,22 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
       throw core::RunError(file.string() + ": missing or unreadable after the sweep" +
                            (ranks > 1 ? std::string(" (is the output folder on a filesystem every rank shares?)") : ""));
   }
+  out.resumed = static_cast<int>(out.rows.size()) - out.ran - out.pending();
 
   // The table.
   {
     std::ostringstream o;
-    o << "cargo,omega_rad_per_s,amplitude_m,max_abs_roll_deg,mean_roll_amplitude_deg,roll_bias_deg,capsized,capsize_time_s,"
-         "dominant_frequency_rad_per_s,cargo_com_shift_x_m,energy_residual_fraction,critical_amplitude_m\n";
+    o << "cargo,omega_rad_per_s,amplitude_m,status,max_abs_roll_deg,mean_roll_amplitude_deg,roll_bias_deg,capsized,"
+         "capsize_time_s,dominant_frequency_rad_per_s,cargo_com_shift_x_m,energy_residual_fraction,critical_amplitude_m\n";
     for (const auto& r : out.rows) {
       const auto& j = r.result;
+      char head[160];
+      std::snprintf(head, sizeof head, "%s,%.6g,%.6g,%s", cargoText(r.cargo).c_str(), r.omega, r.amplitude,
+                    r.done() ? "done" : "pending");
+      if (!r.done()) {
+        o << head << ",,,,,,,,,\n";
+        continue;
+      }
       // A NaN is written to result.json as null: read back, it is NaN again.
       const double f = first(j, "dominant_frequencies_rad_per_s");
       const double sx = first(j, "cargo_com_shift_m");
@@ -322,22 +393,18 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
       if (j.contains("m3_critical_amplitude") && j["m3_critical_amplitude"].is_object() &&
           j["m3_critical_amplitude"]["critical_amplitude_m"].is_number())
         ac = j["m3_critical_amplitude"]["critical_amplitude_m"].get<double>();
-      char b[512];
-      std::snprintf(b, sizeof b, "%s,%.6g,%.6g,%.4f,%.4f,%.4f,%d,%.4f,%.4f,%.6g,%.3g,%.6g\n", cargoText(r.cargo).c_str(),
-                    r.omega, r.amplitude, field(j, "max_abs_roll_deg"), field(j, "mean_roll_amplitude_deg"),
-                    field(j, "roll_bias_deg"), j.value("capsized", false) ? 1 : 0, field(j, "capsize_time_s"), f, sx,
-                    field(j, "energy_residual_fraction"), ac);
-      o << b;
+      o << head << ',' << csvNum(field(j, "max_abs_roll_deg"), "%.4f") << ','
+        << csvNum(field(j, "mean_roll_amplitude_deg"), "%.4f") << ',' << csvNum(field(j, "roll_bias_deg"), "%.4f") << ','
+        << (j.value("capsized", false) ? 1 : 0) << ',' << csvNum(field(j, "capsize_time_s"), "%.4f") << ','
+        << csvNum(f, "%.4f") << ',' << csvNum(sx, "%.6g") << ',' << csvNum(field(j, "energy_residual_fraction"), "%.3g")
+        << ',' << csvNum(ac, "%.6g") << '\n';
     }
     core::writeFileAtomic((dir / "sweep.csv").string(), o.str());
     core::writeFileAtomic((dir / "sweep.json").string(), out.toJson().dump(2) + "\n");
   }
   // Response against w per cargo (the seed's Fig. 5), one colour per amplitude.
   for (CargoMode c : req.cargoes) {
-    svg::LinePlot p;
-    p.title = "Roll response, " + cargoText(c) + " cargo (solid: mean amplitude, dashed: absolute peak)";
-    p.xLabel = "wave frequency (rad/s)";
-    p.yLabel = "roll (deg)";
+    svg::LinePlot p = plot("Roll response, " + cargoText(c) + " cargo" + kResponseKey, kOmegaAxis, "roll (deg)");
     int ci = 0;
     for (double a : req.amplitudes) {
       svg::Series mean, peak;
@@ -346,30 +413,37 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
       mean.label = lab;
       peak.label = "";
       mean.color = peak.color = kColours[ci++ % 8];
-      peak.dashed = true;
-      for (const auto& r : out.rows)
-        if (r.cargo == c && r.amplitude == a) {
-          mean.x.push_back(r.omega);
-          peak.x.push_back(r.omega);
-          mean.y.push_back(field(r.result, "mean_roll_amplitude_deg"));
-          peak.y.push_back(field(r.result, "max_abs_roll_deg"));
-        }
+      responseSeries(out.rows, c, a, mean, peak);
       p.series.push_back(mean);
       p.series.push_back(peak);
     }
     core::writeFileAtomic((dir / ("response_" + cargoText(c) + ".svg")).string(), p.render());
   }
+  // The cargoes side by side, per amplitude (the seed's Fig. 5: frozen against granular).
+  for (double a : req.amplitudes) {
+    char t[96];
+    std::snprintf(t, sizeof t, "Roll response, A = %.4g m", a);
+    svg::LinePlot p = plot(t + std::string(kResponseKey), kOmegaAxis, "roll (deg)");
+    int ci = 0;
+    for (CargoMode c : req.cargoes) {
+      svg::Series mean, peak;
+      mean.label = cargoText(c) + " cargo";
+      mean.color = peak.color = kColours[ci++ % 8];
+      responseSeries(out.rows, c, a, mean, peak);
+      p.series.push_back(mean);
+      p.series.push_back(peak);
+    }
+    std::snprintf(t, sizeof t, "response_A%.5g.svg", a);
+    core::writeFileAtomic((dir / t).string(), p.render());
+  }
   // Histories (the seed's Fig. 4): per amplitude, every cargo and frequency.
   for (double a : req.amplitudes) {
-    svg::LinePlot p;
     char t[96];
     std::snprintf(t, sizeof t, "Roll histories, A = %.4g m", a);
-    p.title = t;
-    p.xLabel = "time (s)";
-    p.yLabel = "roll angle (deg)";
+    svg::LinePlot p = plot(t, "time (s)", "roll angle (deg)");
     int ci = 0;
     for (const auto& r : out.rows) {
-      if (r.amplitude != a) continue;
+      if (r.amplitude != a || !r.done()) continue;
       svg::Series s;
       char lab[96];
       std::snprintf(lab, sizeof lab, "%s, w = %.4g", cargoText(r.cargo).c_str(), r.omega);
@@ -386,10 +460,7 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
     core::writeFileAtomic((dir / t).string(), p.render());
   }
   if (req.criticalAmplitude) {
-    svg::LinePlot p;
-    p.title = "Critical wave amplitude (M3)";
-    p.xLabel = "wave frequency (rad/s)";
-    p.yLabel = "A_crit (m)";
+    svg::LinePlot p = plot("Critical wave amplitude (M3)", kOmegaAxis, "A_crit (m)");
     int ci = 0;
     for (CargoMode c : req.cargoes) {
       std::map<double, double> best;

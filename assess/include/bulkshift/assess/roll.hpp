@@ -409,8 +409,12 @@ namespace bulkshift::assess {
 /// each case single-threaded, so results do not depend on `jobs`), resumable: a case whose
 /// DIR/cases/<name>/result.json exists is read back, not rerun. Writes DIR/sweep.csv,
 /// DIR/sweep.json, DIR/response_<cargo>.svg (mean amplitude and absolute peak against w per
-/// amplitude), DIR/histories_A<amplitude>.svg (the roll histories) and, with critical
-/// amplitudes, DIR/critical_amplitude.svg.
+/// amplitude), DIR/response_A<amplitude>.svg (the cargoes side by side: the seed's Fig. 5),
+/// DIR/histories_A<amplitude>.svg (the roll histories) and, with critical amplitudes,
+/// DIR/critical_amplitude.svg. With `tabulateOnly` it runs nothing and writes the same files
+/// from the cases already finished in DIR; the others are rows with status "pending" (empty
+/// fields in the CSV, nulls in the JSON, gaps in the plots) and sweep.json says
+/// "complete": false. Once every case is finished the files are byte for byte a sweep's.
 struct SweepRequest {
   std::string casePath;
   std::vector<std::string> sets;
@@ -421,6 +425,7 @@ struct SweepRequest {
   bool criticalAmplitude = false;          ///< M3 at every omega and cargo (in the rows of the first amplitude)
   std::string outDir;
   double checkpointInterval = 0.0;         ///< s of wall time: each running case's periodic checkpoint (RollRequest)
+  bool tabulateOnly = false;               ///< run nothing: the table and plots of the finished cases in outDir
 };
 struct SweepRow {
   CargoMode cargo = CargoMode::Frozen;
@@ -428,12 +433,15 @@ struct SweepRow {
   std::string name;                         ///< the case's folder under DIR/cases
   bool resumed = false;                     ///< read back from a finished earlier run
   bool continued = false;                   ///< run from the checkpoint of an interrupted earlier run
-  nlohmann::json result;                    ///< its result.json
+  nlohmann::json result;                    ///< its result.json; null while the case is pending (tabulateOnly)
+  bool done() const { return result.is_object(); }
 };
 struct SweepResult {
   std::vector<SweepRow> rows;
   int ran = 0, resumed = 0;
   int continued = 0;                        ///< of the `ran`, those continued from a checkpoint
+  int pending() const;                      ///< rows without a result (only with tabulateOnly)
+  bool complete() const { return pending() == 0; }
   nlohmann::json toJson() const;
 };
 /// Throws core::InputError (bad case: checked once before any run), Cancelled (finished

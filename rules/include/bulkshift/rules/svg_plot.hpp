@@ -12,6 +12,7 @@ struct Series {
   std::vector<double> x, y;   ///< NaN values break the line
   std::string color = "#1f77b4";
   bool dashed = false;
+  bool points = false;        ///< also a dot at each point (data at discrete x, e.g. a sweep's cases)
 };
 
 struct Marker {
