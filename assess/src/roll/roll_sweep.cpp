@@ -196,6 +196,12 @@ nlohmann::json readResult(const fs::path& file) {
   }
 }
 
+/// Whether a case's result (readResult) was made from this case document: the test for
+/// reusing a finished case rather than running it.
+bool madeFrom(const nlohmann::json& result, const nlohmann::json& document) {
+  return result.is_object() && result.contains("case_document") && result["case_document"] == document;
+}
+
 }  // namespace
 
 SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const CancelToken& cancel) {
@@ -256,8 +262,7 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
         RollRequest q = loadRollCase(req.casePath, s);
         q.outDir = (dir / "cases" / r.name).string();
         if (!req.tabulateOnly && static_cast<int>(k % static_cast<std::size_t>(ranks)) == rank) {
-          const nlohmann::json done = readResult(dir / "cases" / r.name / "result.json");
-          r.resumed = done.is_object() && done.contains("case_document") && done["case_document"] == q.document;
+          r.resumed = madeFrom(readResult(dir / "cases" / r.name / "result.json"), q.document);
           // An unfinished case: a cancel leaves its checkpoint in its folder, and a case
           // interrupted so continues from there (bit-identical to an uninterrupted run). A
           // checkpoint of another case document (a changed --duration or --set) or a damaged
@@ -357,9 +362,7 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
     const fs::path file = dir / "cases" / r.name / "result.json";
     r.result = readResult(file);
     if (req.tabulateOnly) {
-      if (!r.result.is_object() || !r.result.contains("case_document") ||
-          r.result["case_document"] != requests[k].document)
-        r.result = nullptr;
+      if (!madeFrom(r.result, requests[k].document)) r.result = nullptr;
       continue;
     }
     for (int waited = 0; !r.result.is_object() && ranks > 1 && waited < 300; ++waited) {
