@@ -77,6 +77,9 @@ SweepPage::SweepPage(Project& project, QWidget* parent) : QWidget(parent), m_pro
   auto* bar = new QHBoxLayout;
   m_run = new QPushButton(tr("Run &sweep"), this);
   m_run->setToolTip(tr("Run the roll case of this project over w x A x cargo off the GUI thread"));
+  m_tabulate = new QPushButton(tr("&Table so far"), this);
+  m_tabulate->setToolTip(tr("The table and plots of the cases already finished in the folder, running nothing "
+                            "(bulkshift sweep --tabulate); the others show as pending"));
   m_cancel = new QPushButton(tr("Cancel"), this);
   m_cancel->setEnabled(false);
   m_cancel->setToolTip(tr("Stop the sweep (Esc); finished cases stay in the folder and a rerun resumes them"));
@@ -85,6 +88,7 @@ SweepPage::SweepPage(Project& project, QWidget* parent) : QWidget(parent), m_pro
   m_stage = new QLabel(this);
   m_stage->setMinimumWidth(200);
   bar->addWidget(m_run);
+  bar->addWidget(m_tabulate);
   bar->addWidget(m_cancel);
   bar->addWidget(m_progress, 1);
   bar->addWidget(m_stage);
@@ -117,6 +121,10 @@ SweepPage::SweepPage(Project& project, QWidget* parent) : QWidget(parent), m_pro
   connect(m_run, &QPushButton::clicked, this, [this] {
     QString e;
     if (!run(&e)) setStatus(e, true);
+  });
+  connect(m_tabulate, &QPushButton::clicked, this, [this] {
+    QString e;
+    if (!tabulate(&e)) setStatus(e, true);
   });
   connect(m_cancel, &QPushButton::clicked, this, &SweepPage::cancel);
   connect(&m_watcher, &QFutureWatcher<SweepOutcome>::progressValueChanged, m_progress, &QProgressBar::setValue);
@@ -153,7 +161,10 @@ void SweepPage::setGrid(const QString& omegas, const QString& amplitudes, bool f
 }
 void SweepPage::setOutDir(const QString& dir) { m_outDir->setText(dir); }
 
-bool SweepPage::run(QString* error) {
+bool SweepPage::run(QString* error) { return start(false, error); }
+bool SweepPage::tabulate(QString* error) { return start(true, error); }
+
+bool SweepPage::start(bool tabulateOnly, QString* error) {
   if (m_running) return false;
   if (m_project.kind() != assess::DocumentKind::Roll) {
     if (error) *error = tr("This project is not a roll case (open one such as examples/paper-barge/roll.json).");
@@ -188,15 +199,18 @@ bool SweepPage::run(QString* error) {
   req.jobs = m_jobs->value();
   req.criticalAmplitude = m_critical->isChecked();
   req.outDir = dir.toStdString();
+  req.tabulateOnly = tabulateOnly;
   m_runDir = dir;
   m_token = assess::CancelToken();
   m_running = true;
+  m_tabulating = tabulateOnly;
   m_run->setEnabled(false);
+  m_tabulate->setEnabled(false);
   m_cancel->setEnabled(true);
   m_progress->setValue(0);
   m_stage->setText(tr("starting"));
   m_warnings->clearWarnings();
-  setStatus(tr("Running %1 case(s) in %2 ...")
+  setStatus((tabulateOnly ? tr("Tabulating the finished cases of %1 case(s) in %2 ...") : tr("Running %1 case(s) in %2 ..."))
                 .arg(req.omegas.size() * req.amplitudes.size() * req.cargoes.size())
                 .arg(QDir::toNativeSeparators(dir)));
   emit runningChanged(true);
@@ -215,6 +229,7 @@ void SweepPage::cancel() {
 void SweepPage::onFinished() {
   m_running = false;
   m_run->setEnabled(m_project.kind() == assess::DocumentKind::Roll);
+  m_tabulate->setEnabled(m_project.kind() == assess::DocumentKind::Roll);
   m_cancel->setEnabled(false);
   SweepOutcome o;
   if (m_watcher.future().resultCount() > 0) o = m_watcher.resultAt(m_watcher.future().resultCount() - 1);
@@ -234,6 +249,17 @@ void SweepPage::onFinished() {
     setStatus(tr("Cancelled: the finished cases are kept in %1/cases; run again to resume").arg(QDir::toNativeSeparators(m_runDir)) +
               suffix);
     m_stage->setText(tr("cancelled"));
+  } else if (o.hasValue && m_tabulating) {
+    // A table of part of the sweep is shown, not kept in the project as its result.
+    m_progress->setValue(1000);
+    showSweep(o.value.toJson(), m_runDir);
+    setStatus(tr("Table so far: %1 case(s), %2 finished, %3 pending (none run) in %4")
+                  .arg(o.value.rows.size())
+                  .arg(o.value.resumed)
+                  .arg(o.value.pending())
+                  .arg(QDir::toNativeSeparators(m_runDir)) +
+              suffix);
+    m_stage->setText(tr("tabulated"));
   } else if (o.hasValue) {
     m_progress->setValue(1000);
     const nlohmann::json table = o.value.toJson();
@@ -270,6 +296,13 @@ void SweepPage::showSweep(const nlohmann::json& sweep, const QString& dir) {
   for (const auto& c : sweep["cases"]) {
     const int row = m_table->rowCount();
     m_table->insertRow(row);
+    if (c.value("status", std::string("done")) == "pending") {
+      const QStringList cells{QString::fromStdString(c.value("cargo", std::string())), num(c, "omega_rad_per_s"),
+                              num(c, "amplitude_m"), tr("pending"), QStringLiteral("-"), QStringLiteral("-"),
+                              QStringLiteral("-")};
+      for (int k = 0; k < cells.size(); ++k) m_table->setItem(row, k, new QTableWidgetItem(cells[k]));
+      continue;
+    }
     const auto& crit = c.contains("m3_critical_amplitude") ? c["m3_critical_amplitude"] : nlohmann::json();
     const QStringList cells{QString::fromStdString(c.value("cargo", std::string())), num(c, "omega_rad_per_s"),
                             num(c, "amplitude_m"), num(c, "max_abs_roll_deg"), num(c, "mean_roll_amplitude_deg"),
@@ -286,6 +319,7 @@ void SweepPage::loadFromProject() {
   m_warnings->clearWarnings();
   const bool isRoll = m_project.kind() == assess::DocumentKind::Roll;
   m_run->setEnabled(isRoll);
+  m_tabulate->setEnabled(isRoll);
   if (m_outDir->text().isEmpty() || !isRoll) {
     const QString base = QFileInfo(m_project.inputFile()).completeBaseName();
     m_outDir->setText(QDir(QDir::tempPath()).filePath(QStringLiteral("bulkshift-sweep-") + (base.isEmpty() ? QStringLiteral("case") : base)));

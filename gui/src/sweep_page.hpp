@@ -32,6 +32,9 @@ class SweepPage final : public QWidget {
   ~SweepPage() override;
   /// Starts the sweep with the page's fields (`error`: why it cannot start, the CLI's words).
   bool run(QString* error = nullptr);
+  /// The table and plots of the cases already finished in the folder, running nothing
+  /// (`bulkshift sweep --tabulate`): the others are "pending" rows.
+  bool tabulate(QString* error = nullptr);
   void cancel();
   bool isRunning() const { return m_running; }
   /// Fields, for tests and the screenshot tour: "LO:HI:STEP" or "V,V,...".
@@ -51,6 +54,7 @@ class SweepPage final : public QWidget {
   void runFinished(bool cancelled, const QString& error);
 
  private:
+  bool start(bool tabulateOnly, QString* error);
   void onFinished();
   void loadFromProject();
   void showSweep(const nlohmann::json& sweep, const QString& dir);
@@ -60,7 +64,7 @@ class SweepPage final : public QWidget {
   QCheckBox *m_frozen = nullptr, *m_granular = nullptr, *m_critical = nullptr;
   QDoubleSpinBox* m_duration = nullptr;
   QSpinBox* m_jobs = nullptr;
-  QPushButton *m_run = nullptr, *m_cancel = nullptr;
+  QPushButton *m_run = nullptr, *m_tabulate = nullptr, *m_cancel = nullptr;
   QProgressBar* m_progress = nullptr;
   QLabel *m_stage = nullptr, *m_status = nullptr;
   WarningBox* m_warnings = nullptr;
@@ -70,6 +74,7 @@ class SweepPage final : public QWidget {
   assess::CancelToken m_token;
   QString m_runDir;
   bool m_running = false;
+  bool m_tabulating = false;  ///< the job running (or last run) is a --tabulate one
 };
 
 }  // namespace bulkshift::gui

@@ -270,6 +270,37 @@ class MainWindowTest final : public QObject {
     QVERIFY(QFile::exists(dir.filePath(QStringLiteral("sweep/sweep.csv"))));
   }
 
+  // "Table so far" (bulkshift sweep --tabulate): the finished cases of a larger grid and the
+  // others pending, no case run, nothing kept as the project's sweep result.
+  void sweepTableSoFarShowsFinishedAndPendingCases() {
+    SweepPage* page = w->sweepPage();
+    QTemporaryDir dir;
+    QString error;
+    page->setGrid(QStringLiteral("4.0,4.4"), QStringLiteral("0.01"), true, false, 5.0);
+    page->setOutDir(dir.filePath(QStringLiteral("sweep")));
+    QSignalSpy finished(page, &SweepPage::runFinished);
+    QVERIFY2(page->run(&error), qPrintable(error));
+    QVERIFY(finished.wait(240000));
+    QCOMPARE(page->rowCount(), 2);
+    const nlohmann::json kept = w->project().results()["sweep"];
+    page->setGrid(QStringLiteral("4.0,4.2,4.4"), QStringLiteral("0.01"), true, false, 5.0);
+    QVERIFY2(page->tabulate(&error), qPrintable(error));
+    QVERIFY(finished.wait(240000));
+    QVERIFY2(finished.at(1).at(1).toString().isEmpty(), qPrintable(finished.at(1).at(1).toString()));
+    QCOMPARE(page->rowCount(), 3);
+    QVERIFY2(page->statusText().contains(QStringLiteral("3 case(s), 2 finished, 1 pending (none run)")),
+             qPrintable(page->statusText()));
+    QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("sweep/cases/frozen_A0.01_w4.2"))));
+    QCOMPARE(w->project().results()["sweep"], kept);
+    QVERIFY(page->hasResponsePlot());
+    // No cases folder: the CLI's refusal, as an error.
+    page->setOutDir(dir.filePath(QStringLiteral("nowhere")));
+    QVERIFY2(page->tabulate(&error), qPrintable(error));
+    QVERIFY(finished.wait(240000));
+    QVERIFY2(finished.at(2).at(1).toString().contains(QStringLiteral("nothing to tabulate")),
+             qPrintable(finished.at(2).at(1).toString()));
+  }
+
   void assessesTheLoadingConditionAndExports() {
     QString error;
     QVERIFY2(w->openFile(example("conditions/default.json"), &error), qPrintable(error));
