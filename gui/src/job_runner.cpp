@@ -12,12 +12,6 @@
 
 namespace bulkshift::gui {
 
-WarningFn warningsTo(QObject* context, std::function<void(const QString&)> onWarning) {
-  return [context, f = std::move(onWarning)](const QString& w) {
-    QMetaObject::invokeMethod(context, [f, w] { f(w); }, Qt::QueuedConnection);
-  };
-}
-
 QStringList toQStringList(const std::vector<std::string>& v) {
   QStringList out;
   out.reserve(static_cast<qsizetype>(v.size()));
@@ -68,10 +62,12 @@ QFuture<TiltOutcome> startTilt(assess::TiltRequest req, assess::CancelToken toke
 }
 
 namespace {
-/// A service run off the GUI thread: its result, "cancelled", or its error text.
+/// A service run off the GUI thread: its result, "cancelled", or its error text (the
+/// diagnostics of bad input, a rule file's own lines, or `failed` and the exception's text).
 template <class Outcome, class Request, class Run>
-QFuture<Outcome> startService(Request req, assess::CancelToken token, WarningFn onWarning, Run run) {
-  return QtConcurrent::run([req = std::move(req), token, onWarning = std::move(onWarning), run](QPromise<Outcome>& promise) {
+QFuture<Outcome> startService(Request req, assess::CancelToken token, WarningFn onWarning, QString failed, Run run) {
+  return QtConcurrent::run([req = std::move(req), token, onWarning = std::move(onWarning), failed = std::move(failed),
+                            run](QPromise<Outcome>& promise) {
     promise.setProgressRange(0, 1000);
     PromiseProgress<Outcome> progress(promise, token, onWarning);
     try {
@@ -89,8 +85,10 @@ QFuture<Outcome> startService(Request req, assess::CancelToken token, WarningFn 
       promise.addResult(std::move(o));
     } catch (const core::InputError& e) {
       fail(promise, progress, QString::fromStdString(e.diagnostics().str()));
+    } catch (const rules::CatalogueError& e) {
+      fail(promise, progress, QString::fromStdString(e.what()));  // the rule files' own lines, as the CLI prints them
     } catch (const std::exception& e) {
-      fail(promise, progress, QStringLiteral("the run failed: ") + QString::fromStdString(e.what()));
+      fail(promise, progress, failed + QString::fromStdString(e.what()));
     }
   });
 }
@@ -98,8 +96,26 @@ QFuture<Outcome> startService(Request req, assess::CancelToken token, WarningFn 
 
 QFuture<RollOutcome> startRoll(assess::RollRequest req, assess::CancelToken token, WarningFn onWarning) {
   return startService<RollOutcome>(std::move(req), std::move(token), std::move(onWarning),
+                                   QStringLiteral("the run failed: "),
                                    [](const auto& q, auto& p, const auto& t) { return assess::runRoll(q, p, t); });
 }
+
+namespace {
+/// Hands a live frame to the GUI thread unless two are still waiting to be drawn there (the
+/// worker does not queue frames faster than the GUI draws them; the last ones drawn win).
+template <class Draw>
+void postFrame(QObject* context, const std::shared_ptr<std::atomic<int>>& pending, Draw draw) {
+  if (pending->load() >= 2) return;
+  ++*pending;
+  QMetaObject::invokeMethod(
+      context,
+      [pending, draw = std::move(draw)] {
+        --*pending;
+        draw();
+      },
+      Qt::QueuedConnection);
+}
+}  // namespace
 
 TiltLive::TiltLive(QObject* context, SampleFn onSample, FrameFn onFrame)
     : m_context(context), m_onSample(std::move(onSample)), m_onFrame(std::move(onFrame)) {}
@@ -109,16 +125,9 @@ void TiltLive::sample(std::size_t seedIndex, const assess::TiltSample& s) {
 }
 
 void TiltLive::frame(std::size_t seedIndex, double, const assess::TiltSnapshot& snap) {
-  if (m_pending->load() >= 2) return;  // the GUI has not drawn the last ones yet
-  ++*m_pending;
-  auto shared = std::make_shared<const assess::TiltSnapshot>(snap);
-  QMetaObject::invokeMethod(
-      m_context,
-      [f = m_onFrame, pending = m_pending, seedIndex, shared] {
-        --*pending;
-        f(seedIndex, shared);
-      },
-      Qt::QueuedConnection);
+  postFrame(m_context, m_pending, [f = m_onFrame, seedIndex, shared = std::make_shared<const assess::TiltSnapshot>(snap)] {
+    f(seedIndex, shared);
+  });
 }
 
 RollLive::RollLive(QObject* context, SampleFn onSample, FrameFn onFrame)
@@ -129,47 +138,18 @@ void RollLive::sample(double t, double phi, const assess::RollSample& s) {
 }
 
 void RollLive::frame(double, const assess::RollFrame& fr) {
-  if (m_pending->load() >= 2) return;
-  ++*m_pending;
-  auto shared = std::make_shared<const assess::RollFrame>(fr);
-  QMetaObject::invokeMethod(
-      m_context,
-      [f = m_onFrame, pending = m_pending, shared] {
-        --*pending;
-        f(shared);
-      },
-      Qt::QueuedConnection);
+  postFrame(m_context, m_pending, [f = m_onFrame, shared = std::make_shared<const assess::RollFrame>(fr)] { f(shared); });
 }
 
 QFuture<AssessOutcome> startAssessment(assess::AssessmentRequest req, assess::CancelToken token, WarningFn onWarning) {
-  return QtConcurrent::run([req = std::move(req), token, onWarning = std::move(onWarning)](QPromise<AssessOutcome>& promise) {
-    promise.setProgressRange(0, 1000);
-    PromiseProgress<AssessOutcome> progress(promise, token, onWarning);
-    try {
-      AssessOutcome o;
-      o.value = assess::runAssessment(req, progress, token);
-      o.hasValue = true;
-      o.final = true;
-      o.warnings = progress.warnings();
-      promise.addResult(std::move(o));
-    } catch (const assess::Cancelled&) {
-      AssessOutcome o;
-      o.cancelled = true;
-      o.final = true;
-      o.warnings = progress.warnings();
-      promise.addResult(std::move(o));
-    } catch (const core::InputError& e) {
-      fail(promise, progress, QString::fromStdString(e.diagnostics().str()));
-    } catch (const rules::CatalogueError& e) {
-      fail(promise, progress, QString::fromStdString(e.what()));  // the rule files' own lines, as the CLI prints them
-    } catch (const std::exception& e) {
-      fail(promise, progress, QStringLiteral("the assessment failed: ") + QString::fromStdString(e.what()));
-    }
-  });
+  return startService<AssessOutcome>(std::move(req), std::move(token), std::move(onWarning),
+                                     QStringLiteral("the assessment failed: "),
+                                     [](const auto& q, auto& p, const auto& t) { return assess::runAssessment(q, p, t); });
 }
 
 QFuture<SweepOutcome> startSweep(assess::SweepRequest req, assess::CancelToken token, WarningFn onWarning) {
   return startService<SweepOutcome>(std::move(req), std::move(token), std::move(onWarning),
+                                    QStringLiteral("the run failed: "),
                                     [](const auto& q, auto& p, const auto& t) { return assess::runSweep(q, p, t); });
 }
 

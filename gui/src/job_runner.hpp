@@ -40,9 +40,6 @@ struct JobOutcome {
 
 /// Called on a worker thread with each new warning of a run (ProgressSink::warning).
 using WarningFn = std::function<void(const QString&)>;
-/// A WarningFn that hands each warning to `onWarning` on `context`'s (the GUI) thread by a
-/// queued call, dropped if the context is gone by then.
-WarningFn warningsTo(QObject* context, std::function<void(const QString&)> onWarning);
 
 /// The strings of a result's `warnings` field.
 QStringList toQStringList(const std::vector<std::string>& v);
@@ -130,7 +127,7 @@ using TiltOutcome = JobOutcome<assess::TiltResult>;
 using RollOutcome = JobOutcome<assess::RollResult>;
 
 // Each start* passes every new warning of the run to `onWarning` (on the worker thread: use
-// warningsTo) as it comes, and every outcome carries the warnings so far.
+// WarningBox::liveSink) as it comes, and every outcome carries the warnings so far.
 
 /// runTiltBySeed in the global thread pool: one outcome per finished seed, then the final one
 /// (final = true; cancelled if the token or the future was cancelled).

@@ -21,6 +21,7 @@
 #include "bulkshift/pdf/report_pdf.hpp"
 #include "bulkshift/rules/problems.hpp"
 #include "project.hpp"
+#include "views.hpp"
 
 namespace bulkshift::gui {
 
@@ -123,10 +124,7 @@ ReportPage::~ReportPage() {
 
 QString ReportPage::statusText() const { return m_status->text(); }
 
-void ReportPage::setStatus(const QString& text, bool error) {
-  m_status->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
-  m_status->setText(text);
-}
+void ReportPage::setStatus(const QString& text, bool error) { showStatus(m_status, text, error); }
 
 void ReportPage::setSimulate(const QString& mode) {
   const int i = m_simulate->findData(mode);

@@ -105,10 +105,7 @@ RollPage::~RollPage() {
 QString RollPage::statusText() const { return m_status->text(); }
 QStringList RollPage::warningsShown() const { return m_warnings->warnings(); }
 
-void RollPage::setStatus(const QString& text, bool error) {
-  m_status->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
-  m_status->setText(text);
-}
+void RollPage::setStatus(const QString& text, bool error) { showStatus(m_status, text, error); }
 
 bool RollPage::run(assess::CargoMode mode, const QStringList& edits, QString* error) {
   if (m_running) return false;
@@ -154,9 +151,7 @@ bool RollPage::run(assess::CargoMode mode, const QStringList& edits, QString* er
                                               : tr("Running with the granular cargo (pour, settle, then roll)..."));
   m_hull->setMessage(QString());
   emit runningChanged(true);
-  m_watcher.setFuture(startRoll(std::move(req), m_token, warningsTo(this, [this](const QString& w) {
-                                  if (m_running) m_warnings->addWarnings({w});
-                                })));
+  m_watcher.setFuture(startRoll(std::move(req), m_token, m_warnings->liveSink(&m_running)));
   return true;
 }
 

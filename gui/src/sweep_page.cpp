@@ -145,10 +145,7 @@ int SweepPage::rowCount() const { return m_table->rowCount(); }
 bool SweepPage::hasResponsePlot() const { return !m_response->isEmpty() || !m_responseGranular->isEmpty(); }
 bool SweepPage::hasCriticalPlot() const { return !m_criticalPlot->isEmpty(); }
 
-void SweepPage::setStatus(const QString& text, bool error) {
-  m_status->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
-  m_status->setText(text);
-}
+void SweepPage::setStatus(const QString& text, bool error) { showStatus(m_status, text, error); }
 
 void SweepPage::setGrid(const QString& omegas, const QString& amplitudes, bool frozen, bool granular, double duration,
                         bool critical) {
@@ -214,9 +211,7 @@ bool SweepPage::start(bool tabulateOnly, QString* error) {
                 .arg(req.omegas.size() * req.amplitudes.size() * req.cargoes.size())
                 .arg(QDir::toNativeSeparators(dir)));
   emit runningChanged(true);
-  m_watcher.setFuture(startSweep(std::move(req), m_token, warningsTo(this, [this](const QString& w) {
-                                   if (m_running) m_warnings->addWarnings({w});
-                                 })));
+  m_watcher.setFuture(startSweep(std::move(req), m_token, m_warnings->liveSink(&m_running)));
   return true;
 }
 

@@ -122,10 +122,7 @@ QString TiltPage::stageText() const { return m_stage->text(); }
 QString TiltPage::statusText() const { return m_status->text(); }
 QStringList TiltPage::warningsShown() const { return m_warnings->warnings(); }
 
-void TiltPage::setStatus(const QString& text, bool error) {
-  m_status->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
-  m_status->setText(text);
-}
+void TiltPage::setStatus(const QString& text, bool error) { showStatus(m_status, text, error); }
 
 bool TiltPage::run(const QStringList& edits, QString* error) {
   if (m_running) return false;
@@ -179,9 +176,7 @@ bool TiltPage::run(const QStringList& edits, QString* error) {
   m_cancel->setEnabled(true);
   emit runningChanged(true);
   // warnings as they come (the case's are said before the pour), and with every outcome
-  m_watcher.setFuture(startTilt(std::move(req), m_token, warningsTo(this, [this](const QString& w) {
-                                  if (m_running) m_warnings->addWarnings({w});
-                                })));
+  m_watcher.setFuture(startTilt(std::move(req), m_token, m_warnings->liveSink(&m_running)));
   return true;
 }
 

@@ -50,6 +50,21 @@ void WarningBox::clearWarnings() {
   setVisible(false);
 }
 
+std::function<void(const QString&)> WarningBox::liveSink(const bool* running) {
+  return [this, running](const QString& w) {
+    QMetaObject::invokeMethod(
+        this, [this, running, w] {
+          if (*running) addWarnings({w});
+        },
+        Qt::QueuedConnection);
+  };
+}
+
+void showStatus(QLabel* status, const QString& text, bool error) {
+  status->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
+  status->setText(text);
+}
+
 QString WarningBox::statusSuffix() const {
   const auto n = m_warnings.size();
   if (n == 0) return {};

@@ -2,6 +2,7 @@
 // The custom views: the particles in the tilting box (QPainter), a plot or picture drawn
 // from an SVG string (QtSvg, the same SVG the reports carry), the hull section with
 // its waterline and hold (QPainter), and the warnings of a run.
+#include <QLabel>
 #include <QPixmap>
 #include <QPlainTextEdit>
 #include <QStringList>
@@ -9,6 +10,7 @@
 #include <QWidget>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -107,10 +109,17 @@ class WarningBox final : public QPlainTextEdit {
   /// "" (none), ", 1 warning", ", 3 warnings": appended to the pages' status lines.
   QString statusSuffix() const;
   QSize sizeHint() const override;
+  /// A sink for a service's warnings as they come, from any thread: each is added here, on
+  /// this box's thread, while `*running` is true (the outcome of a run brings them all again,
+  /// so one that arrives after the run has ended is dropped). `running` must outlive the box.
+  std::function<void(const QString&)> liveSink(const bool* running);
 
  private:
   QStringList m_warnings;
 };
+
+/// Sets a page's status line: `text`, in the error colour if `error`.
+void showStatus(QLabel* status, const QString& text, bool error);
 
 /// "#rrggbb" of rules::svg::redToBlue as a QColor.
 QColor keColor(double t);
