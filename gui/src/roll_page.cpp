@@ -142,9 +142,7 @@ bool RollPage::run(assess::CargoMode mode, const QStringList& edits, QString* er
   m_mode = mode;
   m_token = assess::CancelToken();
   m_running = true;
-  m_runFrozen->setEnabled(false);
-  m_runGranular->setEnabled(false);
-  m_cancel->setEnabled(true);
+  updateButtons();
   m_progress->setValue(0);
   m_warnings->clearWarnings();
   setStatus(mode == assess::CargoMode::Frozen ? tr("Running with the frozen cargo...")
@@ -201,10 +199,7 @@ void RollPage::showLiveHistory() {
 void RollPage::onFinished() {
   m_running = false;
   if (!m_liveT.empty()) showLiveHistory();  // the last samples (superseded by the result, if any)
-  const bool isRoll = m_project.kind() == assess::DocumentKind::Roll;
-  m_runFrozen->setEnabled(isRoll);
-  m_runGranular->setEnabled(isRoll);
-  m_cancel->setEnabled(false);
+  updateButtons();
   RollOutcome o;
   if (m_watcher.future().resultCount() > 0) o = m_watcher.resultAt(m_watcher.future().resultCount() - 1);
   // the run's warnings: the sink's, then the result's (as bulkshift roll prints them), each once
@@ -224,11 +219,17 @@ void RollPage::onFinished() {
   emit runFinished(o.cancelled, o.error);
 }
 
+void RollPage::updateButtons() {
+  const bool can = m_project.kind() == assess::DocumentKind::Roll && !m_running;
+  m_runFrozen->setEnabled(can);
+  m_runGranular->setEnabled(can);
+  m_cancel->setEnabled(m_running);
+}
+
 void RollPage::loadFromProject() {
   const bool isRoll = m_project.kind() == assess::DocumentKind::Roll;
   if (!m_running) m_warnings->clearWarnings();
-  m_runFrozen->setEnabled(isRoll && !m_running);
-  m_runGranular->setEnabled(isRoll && !m_running);
+  updateButtons();
   if (!isRoll) {
     m_hull->setVessel(std::nullopt, 0, 0);
     m_hull->setMessage(tr("Open a roll case (e.g. examples/paper-barge/roll.json) to run the coupled roll."));

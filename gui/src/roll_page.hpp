@@ -46,6 +46,9 @@ class RollPage final : public QWidget {
   void runFinished(bool cancelled, const QString& error);
 
  private:
+  /// The two Run buttons enabled while the project is a roll case and nothing runs; Cancel
+  /// while something runs.
+  void updateButtons();
   void onFinished();
   void loadFromProject();
   void showResults();

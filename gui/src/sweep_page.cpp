@@ -201,9 +201,7 @@ bool SweepPage::start(bool tabulateOnly, QString* error) {
   m_token = assess::CancelToken();
   m_running = true;
   m_tabulating = tabulateOnly;
-  m_run->setEnabled(false);
-  m_tabulate->setEnabled(false);
-  m_cancel->setEnabled(true);
+  updateButtons();
   m_progress->setValue(0);
   m_stage->setText(tr("starting"));
   m_warnings->clearWarnings();
@@ -223,9 +221,7 @@ void SweepPage::cancel() {
 
 void SweepPage::onFinished() {
   m_running = false;
-  m_run->setEnabled(m_project.kind() == assess::DocumentKind::Roll);
-  m_tabulate->setEnabled(m_project.kind() == assess::DocumentKind::Roll);
-  m_cancel->setEnabled(false);
+  updateButtons();
   SweepOutcome o;
   if (m_watcher.future().resultCount() > 0) o = m_watcher.resultAt(m_watcher.future().resultCount() - 1);
   // the sweep's warnings: the sink's, then those kept in each case's result.json (a resumed
@@ -309,12 +305,18 @@ void SweepPage::showSweep(const nlohmann::json& sweep, const QString& dir) {
   }
 }
 
+void SweepPage::updateButtons() {
+  const bool can = m_project.kind() == assess::DocumentKind::Roll && !m_running;
+  m_run->setEnabled(can);
+  m_tabulate->setEnabled(can);
+  m_cancel->setEnabled(m_running);
+}
+
 void SweepPage::loadFromProject() {
   if (m_running) return;
   m_warnings->clearWarnings();
   const bool isRoll = m_project.kind() == assess::DocumentKind::Roll;
-  m_run->setEnabled(isRoll);
-  m_tabulate->setEnabled(isRoll);
+  updateButtons();
   if (m_outDir->text().isEmpty() || !isRoll) {
     const QString base = QFileInfo(m_project.inputFile()).completeBaseName();
     m_outDir->setText(QDir(QDir::tempPath()).filePath(QStringLiteral("bulkshift-sweep-") + (base.isEmpty() ? QStringLiteral("case") : base)));

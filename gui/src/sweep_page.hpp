@@ -54,6 +54,9 @@ class SweepPage final : public QWidget {
   void runFinished(bool cancelled, const QString& error);
 
  private:
+  /// Run (and Table so far) enabled while the project is a roll case and nothing runs; Cancel
+  /// while something runs.
+  void updateButtons();
   bool start(bool tabulateOnly, QString* error);
   void onFinished();
   void loadFromProject();
