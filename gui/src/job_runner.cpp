@@ -101,8 +101,9 @@ QFuture<RollOutcome> startRoll(assess::RollRequest req, assess::CancelToken toke
 }
 
 namespace {
-/// Hands a live frame to the GUI thread unless two are still waiting to be drawn there (the
-/// worker does not queue frames faster than the GUI draws them; the last ones drawn win).
+/// Hands a live frame to the GUI thread unless two are still waiting to be drawn there: a
+/// frame that comes while two wait is dropped, so the worker never queues frames faster than
+/// the GUI draws them.
 template <class Draw>
 void postFrame(QObject* context, const std::shared_ptr<std::atomic<int>>& pending, Draw draw) {
   if (pending->load() >= 2) return;
