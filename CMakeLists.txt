@@ -41,6 +41,8 @@ endif()
 add_library(bulkshift_driver_flags INTERFACE)
 target_compile_options(bulkshift_driver_flags INTERFACE -O0)
 
+include(cmake/Precompiled.cmake)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)

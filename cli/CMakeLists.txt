@@ -2,6 +2,7 @@
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(bulkshift ${CLI_SOURCES})
 target_link_libraries(bulkshift PRIVATE bulkshift_assess Boost::program_options bulkshift_flags)
+bulkshift_pch(bulkshift <nlohmann/json.hpp> <Eigen/Core> <boost/program_options.hpp>)
 if(BULKSHIFT_PDF)
   # `bulkshift assess --format pdf` (gui/pdf); without it the CLI says PDF is not in this build.
   target_link_libraries(bulkshift PRIVATE bulkshift_pdf)

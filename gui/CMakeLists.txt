@@ -10,6 +10,7 @@ target_include_directories(bulkshift_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bulkshift_gui PUBLIC bulkshift_assess bulkshift_pdf Qt6::Widgets Qt6::Svg Qt6::Concurrent PRIVATE bulkshift_flags)
 target_compile_definitions(bulkshift_gui PRIVATE BULKSHIFT_VERSION="${PROJECT_VERSION}"
                                                  BULKSHIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+bulkshift_pch(bulkshift_gui <nlohmann/json.hpp> <Eigen/Core> <QtWidgets> <QtSvg> <QtConcurrent>)
 
 add_executable(bulkshift-gui ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(bulkshift-gui PRIVATE bulkshift_gui bulkshift_flags)

@@ -7,3 +7,4 @@ target_link_libraries(bulkshift_rules PUBLIC nlohmann_json::nlohmann_json PRIVAT
 # The catalogue's place in the source tree, the last fallback of Catalogue::defaultRoot()
 # (after $BULKSHIFT_CATALOGUE and $BULKSHIFT_SOURCE_DIR/rules/catalogue).
 target_compile_definitions(bulkshift_rules PRIVATE BULKSHIFT_RULES_CATALOGUE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/catalogue")
+bulkshift_pch(bulkshift_rules <nlohmann/json.hpp>)

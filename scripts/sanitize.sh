@@ -42,20 +42,7 @@ done
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "sanitize.sh: --jobs: expected a whole number >= 1, got '$jobs'" >&2; exit 2; }
 
 # ---- packages: the project's, clang with its sanitizer and libFuzzer runtimes, libomp ----
-scripts/setup.sh
-pkgs=(clang libclang-rt-14-dev libomp-14-dev)
-missing=()
-for p in "${pkgs[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "sanitize.sh: installing ${missing[*]}" >&2
-  SUDO=""
-  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
-  export DEBIAN_FRONTEND=noninteractive
-  $SUDO apt-get update -qq
-  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+scripts/setup.sh --sanitizers
 
 # ---- configure -------------------------------------------------------------------------
 dir="${BULKSHIFT_SANITIZE_DIR:-build-asan2}"

@@ -1,7 +1,16 @@
 # ctest labels: unit (fast), validation (physics against analytic results), slow.
+# The precompiled headers of the test programs, one per flag family (cmake/Precompiled.cmake):
+# the core and validation tests (optimised, with assess and OpenMP), and the test programs that
+# only drive (-O0: the rules tests and the subprocess tests of the executable).
+bulkshift_test_pch_host(bulkshift_test_pch "bulkshift_assess;GTest::gtest_main;bulkshift_flags"
+                        "<gtest/gtest.h>;<nlohmann/json.hpp>;<Eigen/Core>")
+bulkshift_test_pch_host(bulkshift_driver_test_pch
+                        "GTest::gtest_main;nlohmann_json::nlohmann_json;bulkshift_flags;bulkshift_driver_flags"
+                        "<gtest/gtest.h>;<nlohmann/json.hpp>")
 function(bulkshift_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE bulkshift_assess GTest::gtest_main bulkshift_flags)
+  bulkshift_test_pch_reuse(${name} bulkshift_test_pch)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS ${label} ENVIRONMENT "BULKSHIFT_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
@@ -28,6 +37,7 @@ foreach(f ${RULES_TESTS})
   get_filename_component(n ${f} NAME_WE)
   add_executable(rules_${n} ${f})
   target_link_libraries(rules_${n} PRIVATE bulkshift_rules GTest::gtest_main bulkshift_flags bulkshift_driver_flags)
+  bulkshift_test_pch_reuse(rules_${n} bulkshift_driver_test_pch)
   add_test(NAME rules_${n} COMMAND rules_${n})
   set_tests_properties(rules_${n} PROPERTIES LABELS unit ENVIRONMENT "BULKSHIFT_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endforeach()
@@ -39,6 +49,7 @@ endif()
 if(BULKSHIFT_MPI)
   add_executable(cli_mpi_sweep_test ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_sweep_test.cpp)
   target_link_libraries(cli_mpi_sweep_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json bulkshift_flags bulkshift_driver_flags)
+  bulkshift_test_pch_reuse(cli_mpi_sweep_test bulkshift_driver_test_pch)
   target_compile_definitions(cli_mpi_sweep_test PRIVATE BULKSHIFT_EXE="$<TARGET_FILE:bulkshift>"
                              BULKSHIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BULKSHIFT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(cli_mpi_sweep_test bulkshift)

@@ -11,6 +11,7 @@ set_tests_properties(cli_case_io_test PROPERTIES LABELS unit)
 
 add_executable(cli_test ${CMAKE_CURRENT_LIST_DIR}/cli_test.cpp)
 target_link_libraries(cli_test PRIVATE GTest::gtest_main bulkshift_flags bulkshift_driver_flags)
+bulkshift_test_pch_reuse(cli_test bulkshift_driver_test_pch)
 target_compile_definitions(cli_test PRIVATE BULKSHIFT_EXE="$<TARGET_FILE:bulkshift>"
                                             BULKSHIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_test bulkshift)
@@ -23,6 +24,7 @@ foreach(f ${CLI_EXE_TESTS})
   get_filename_component(n ${f} NAME_WE)
   add_executable(cli_${n} ${f})
   target_link_libraries(cli_${n} PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json bulkshift_flags bulkshift_driver_flags)
+  bulkshift_test_pch_reuse(cli_${n} bulkshift_driver_test_pch)
   target_compile_definitions(cli_${n} PRIVATE BULKSHIFT_EXE="$<TARGET_FILE:bulkshift>"
                                               BULKSHIFT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(cli_${n} bulkshift)
