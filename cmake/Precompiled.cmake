@@ -41,14 +41,22 @@ endfunction()
 # it is inlined into the caller (-Warray-bounds, -Wstringop-overread, -Wstringop-overflow,
 # -Wrestrict: GCC bugs 105651, 105329 and their duplicates). With the precompiled header the
 # inlining of the optimised tilt tests changes (they push string literals into a vector of
-# --set edits) and GCC reports them there, in /usr/include/c++/12/bits/char_traits.h. They
-# are silenced for the optimised test programs that reuse the header; the libraries, the
+# --set edits) and GCC reports them there, in /usr/include/c++/12/bits/char_traits.h. The
+# optimised test family passes these to bulkshift_test_pch_reuse; the libraries, the
 # executables and the unoptimised tests keep every warning.
+set(BULKSHIFT_PCH_GCC12_STRING_FALSE_POSITIVES)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(BULKSHIFT_PCH_GCC12_STRING_FALSE_POSITIVES -Wno-array-bounds -Wno-stringop-overread -Wno-stringop-overflow
+      -Wno-restrict)
+endif()
+
+# A member of a family reuses its host's header; further arguments are compile options the
+# members of that family need because of it (above).
 function(bulkshift_test_pch_reuse target host)
   if(BULKSHIFT_PCH)
     target_precompile_headers(${target} REUSE_FROM ${host})
-    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND host STREQUAL "bulkshift_test_pch")
-      target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overread -Wno-stringop-overflow -Wno-restrict)
+    if(ARGN)
+      target_compile_options(${target} PRIVATE ${ARGN})
     endif()
   endif()
 endfunction()

@@ -10,7 +10,7 @@ bulkshift_test_pch_host(bulkshift_driver_test_pch
 function(bulkshift_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE bulkshift_assess GTest::gtest_main bulkshift_flags)
-  bulkshift_test_pch_reuse(${name} bulkshift_test_pch)
+  bulkshift_test_pch_reuse(${name} bulkshift_test_pch ${BULKSHIFT_PCH_GCC12_STRING_FALSE_POSITIVES})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS ${label} ENVIRONMENT "BULKSHIFT_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
