@@ -1,0 +1,205 @@
+// The tilting-test services that the validation tests run only at full size: the
+// calibration search (assess/calibrate.hpp, one and two parameters) and the rate study
+// (assess/rate_study.hpp, convergence mode), driven end to end on a box of about 66 grains
+// so that they are cheap enough for CI's sanitizer stage (label unit), where the validation
+// tests that use them are too long to run (tests/CMakeLists.txt, sanitizer_long).
+//
+// What is checked is the mechanics, not the physics (that is calibrate_test and
+// tilt_rate_test, on the 300-grain box): the evaluation budget is kept, every evaluated value
+// lies within its bounds, the best evaluation is the one with the smallest residual, the
+// written files parse and say what the result says, the written material carries the best
+// value, the convergence mode halves the rate, and a cancel writes the evaluations so far
+// marked incomplete. Each of these can fail; none depends on how noisy a 66-grain angle is.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bulkshift/assess/calibrate.hpp"
+#include "bulkshift/assess/case_io.hpp"
+#include "bulkshift/assess/rate_study.hpp"
+#include "bulkshift/core/vec.hpp"
+
+using namespace bulkshift;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string source(const std::string& rel) {
+  const char* s = std::getenv("BULKSHIFT_SOURCE_DIR");
+  return std::string(s ? s : ".") + "/" + rel;
+}
+
+/// The quick box at half its length and height (45 x 15 mm, about 66 grains of 2.5-3.5 mm),
+/// softer (E = 0.2 MPa: a 1.9x longer time step) and turned twice as fast between holds,
+/// one seed, 2 deg steps while the bed is quiet, tilted to 36 deg at most: about 1 s per tilting test.
+assess::TiltRequest tinyBox(std::vector<std::string> sets = {}) {
+  for (const char* s : {"/container/length_m=0.045", "/container/height_m=0.015", "/fill/height_m=0.015",
+                        "/material/youngs_modulus_pa=2e5", "/tilt/step_rate_deg_per_s=50", "/tilt/seeds=1",
+                        "/tilt/coarse_step_deg=2", "/tilt/max_angle_deg=36", "/solver/threads=1"})
+    sets.emplace_back(s);
+  return assess::loadTiltCase(source("examples/quick-tilt.json"), sets);
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("bulkshift-services-test-" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+nlohmann::json readJson(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream b;
+  b << f.rdbuf();
+  return nlohmann::json::parse(b.str());
+}
+
+double residualSize(const assess::CalibrationEvaluation& e, bool twoTargets) {
+  double r = std::fabs(e.reposeResidual);
+  if (twoTargets) r = std::max(r, std::fabs(e.heapResidual));
+  return std::isnan(r) ? INFINITY : r;
+}
+
+/// The invariants of a finished calibration and of its files.
+void expectConsistentCalibration(const assess::CalibrationRequest& req, const assess::CalibrationResult& r,
+                                 const fs::path& dir) {
+  ASSERT_FALSE(r.evaluations.empty());
+  EXPECT_LE(static_cast<int>(r.evaluations.size()), req.maxEvaluations);
+  ASSERT_LT(r.best, r.evaluations.size());
+  const bool two = req.targetHeap.has_value();
+  for (const auto& e : r.evaluations) {
+    ASSERT_EQ(e.values.size(), req.vary.size());
+    for (std::size_t i = 0; i < e.values.size(); ++i) {
+      EXPECT_GE(e.values[i], req.vary[i].lo);
+      EXPECT_LE(e.values[i], req.vary[i].hi);
+    }
+    EXPECT_LE(residualSize(r.evaluations[r.best], two), residualSize(e, two));
+  }
+  EXPECT_FALSE(r.status.empty());
+  if (r.converged) {
+    EXPECT_LE(residualSize(r.evaluations[r.best], two), req.tolerance);
+  }
+  // calibration.json says what the result says
+  const auto j = readJson(dir / "calibration.json");
+  EXPECT_EQ(j.at("complete"), true);
+  EXPECT_EQ(j.at("converged"), r.converged);
+  EXPECT_EQ(j.at("evaluations").size(), r.evaluations.size());
+  EXPECT_EQ(j.at("best_evaluation"), r.best);
+  // the written material carries the best values
+  const auto mat = assess::loadMaterialFile((dir / "calibrated-material.json").string());
+  for (std::size_t i = 0; i < req.vary.size(); ++i)
+    EXPECT_EQ(assess::getCalibrationParameter(mat, req.vary[i].parameter), r.evaluations[r.best].values[i]);
+  EXPECT_TRUE(fs::exists(dir / "final" / "result.json"));
+}
+
+/// Cancels the run at the first progress report whose stage starts with `prefix`.
+class CancelAtStage final : public assess::ProgressSink {
+ public:
+  CancelAtStage(assess::CancelToken& t, std::string prefix) : token_(t), prefix_(std::move(prefix)) {}
+  void progress(double, std::string_view stage) override {
+    if (stage.substr(0, prefix_.size()) == prefix_) token_.cancel();
+  }
+
+ private:
+  assess::CancelToken& token_;
+  std::string prefix_;
+};
+
+}  // namespace
+
+TEST(CalibrationService, OneParameterSearchKeepsItsBudgetAndWritesItsFiles) {
+  assess::CalibrationRequest req;
+  req.tilt = tinyBox({"/material/friction=0.1", "/material/rolling_friction=0", "/contact/rolling=none"});
+  req.measuredRepose = 24.0 * core::kDegToRad;
+  req.vary = {{assess::CalibrationParameter::Friction, 0.0, 0.6}};
+  req.maxEvaluations = 3;
+  const fs::path dir = freshDir("one");
+  req.outDir = dir.string();
+  assess::NullProgress p;
+  assess::CancelToken c;
+  const auto r = assess::runCalibration(req, p, c);
+  expectConsistentCalibration(req, r, dir);
+  EXPECT_DOUBLE_EQ(r.targetRepose, req.measuredRepose);  // a tilting-box value: not converted
+}
+
+TEST(CalibrationService, TwoParameterSearchKeepsItsBudgetAndWritesItsFiles) {
+  // Broyden's method from a finite-difference Jacobian: the base point and one step per
+  // parameter, then (budget allowing) Broyden steps.
+  assess::CalibrationRequest req;
+  req.tilt = tinyBox({"/material/friction=0.2", "/material/rolling_friction=0.02"});
+  req.measuredRepose = 26.0 * core::kDegToRad;
+  req.targetHeap = 22.0 * core::kDegToRad;
+  req.vary = {{assess::CalibrationParameter::Friction, 0.0, 0.8},
+              {assess::CalibrationParameter::RollingFriction, 0.0, 0.3}};
+  req.maxEvaluations = 4;  // the Jacobian's three, then one Broyden step
+  const fs::path dir = freshDir("two");
+  req.outDir = dir.string();
+  assess::NullProgress p;
+  assess::CancelToken c;
+  const auto r = assess::runCalibration(req, p, c);
+  expectConsistentCalibration(req, r, dir);
+  EXPECT_EQ(r.parameterUncertainty.size(), 2u);
+}
+
+TEST(CalibrationService, CancelledSearchWritesTheEvaluationsSoFarMarkedIncomplete) {
+  // A shipboard (cone) measurement, converted first: alpha_t = alpha_s + 3 deg (IMSBC
+  // Appendix 2, 2.2; unverified, rules.md 1.8 [R]).
+  assess::CalibrationRequest req;
+  req.tilt = tinyBox({"/material/friction=0.1", "/material/rolling_friction=0", "/contact/rolling=none"});
+  req.measuredRepose = 21.0 * core::kDegToRad;
+  req.method = assess::ReposeMethod::Shipboard;
+  req.vary = {{assess::CalibrationParameter::Friction, 0.0, 0.6}};
+  req.maxEvaluations = 6;
+  const fs::path dir = freshDir("cancel");
+  req.outDir = dir.string();
+  assess::CancelToken c;
+  CancelAtStage p(c, "evaluation 2 ");  // the first evaluation finished, the second begun
+  EXPECT_THROW(assess::runCalibration(req, p, c), assess::Cancelled);
+  const auto j = readJson(dir / "calibration.json");
+  EXPECT_EQ(j.at("complete"), false);
+  EXPECT_EQ(j.at("evaluations").size(), 1u);
+  EXPECT_EQ(j.at("measured_method"), "shipboard");
+  EXPECT_NEAR(j.at("target_repose_deg").get<double>(), 24.0, 1e-9);
+  EXPECT_TRUE(j.contains("conversion"));
+  EXPECT_FALSE(fs::exists(dir / "calibrated-material.json"));  // nothing that looks finished
+}
+
+TEST(RateStudyService, ConvergenceModeHalvesTheRateAndWritesItsFiles) {
+  assess::RateStudyRequest req;
+  req.base = tinyBox({"/material/friction=0.1", "/material/rolling_friction=0", "/contact/rolling=none"});
+  req.rates = {32.0 * core::kDegToRad};
+  req.converge = true;
+  req.maxRates = 2;
+  req.includeStep = true;
+  const fs::path dir = freshDir("rate");
+  req.outDir = dir.string();
+  assess::NullProgress p;
+  assess::CancelToken c;
+  const auto r = assess::runRateStudy(req, p, c);
+  ASSERT_EQ(r.points.size(), 3u);  // 32 and 16 deg/s, then the step-and-relax limit
+  EXPECT_DOUBLE_EQ(r.points[0].rate, 32.0 * core::kDegToRad);
+  EXPECT_DOUBLE_EQ(r.points[1].rate, 16.0 * core::kDegToRad);
+  EXPECT_EQ(r.points[2].rate, 0.0);
+  EXPECT_TRUE(r.converge);
+  if (r.converged) {
+    EXPECT_LE(std::fabs(r.points[0].repose.mean - r.points[1].repose.mean), req.tolerance);
+    EXPECT_DOUBLE_EQ(r.convergedRate, r.points[0].rate);
+  } else {
+    EXPECT_TRUE(std::isnan(r.convergedRate));
+  }
+  for (const auto& pt : r.points) {
+    ASSERT_EQ(pt.flowPerSeed.size(), 1u);
+    ASSERT_EQ(pt.result.seeds.size(), 1u);
+  }
+  const auto j = readJson(dir / "rate_study.json");
+  EXPECT_EQ(j.at("converged"), r.converged);
+  for (const char* f : {"rate_study.csv", "rate_com.svg", "rate_angles.svg"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+}
