@@ -124,6 +124,13 @@ QStringList TiltPage::warningsShown() const { return m_warnings->warnings(); }
 
 void TiltPage::setStatus(const QString& text, bool error) { showStatus(m_status, text, error); }
 
+// Run only for a tilting-box case and not while running; Cancel only while running (the
+// rule of the roll and sweep pages).
+void TiltPage::updateButtons() {
+  m_run->setEnabled(m_project.kind() == assess::DocumentKind::Tilt && !m_running);
+  m_cancel->setEnabled(m_running);
+}
+
 bool TiltPage::run(const QStringList& edits, QString* error) {
   if (m_running) return false;
   if (m_project.kind() != assess::DocumentKind::Tilt) {
@@ -172,8 +179,7 @@ bool TiltPage::run(const QStringList& edits, QString* error) {
   m_stage->setText(tr("starting"));
   setStatus(tr("Running %n seed(s)...", nullptr, static_cast<int>(m_seedCount)));
   m_running = true;
-  m_run->setEnabled(false);
-  m_cancel->setEnabled(true);
+  updateButtons();
   emit runningChanged(true);
   // warnings as they come (the case's are said before the pour), and with every outcome
   m_watcher.setFuture(startTilt(std::move(req), m_token, m_warnings->liveSink(&m_running)));
@@ -239,8 +245,7 @@ void TiltPage::onResult(int index) {
 void TiltPage::onFinished() {
   m_running = false;
   m_live.clear();
-  m_run->setEnabled(true);
-  m_cancel->setEnabled(false);
+  updateButtons();
   TiltOutcome last;
   const auto n = m_watcher.future().resultCount();
   if (n > 0) last = m_watcher.resultAt(n - 1);
@@ -308,7 +313,7 @@ void TiltPage::loadFromProject() {
   m_progress->setValue(0);
   m_stage->clear();
   const bool isTilt = m_project.kind() == assess::DocumentKind::Tilt;
-  m_run->setEnabled(isTilt);
+  updateButtons();
   if (!isTilt) {
     m_particles->setWalls({});
     m_particles->setCaption(tr("Open a tilting-box case (e.g. examples/quick-tilt.json) to run the test."));

@@ -69,6 +69,7 @@ class TiltPage final : public QWidget {
   /// The CoM plot of the finished seeds plus the curves of the running ones.
   void showLivePlot();
   void loadFromProject();
+  void updateButtons();
   void setStatus(const QString& text, bool error = false);
   Project& m_project;
   QPushButton *m_run = nullptr, *m_cancel = nullptr;
