@@ -93,7 +93,8 @@ endforeach()
 # Seconds of a normal run on 2 cores (the order is what matters).
 foreach(tc cli_exe_resume_test:60 validation_tilt_test:180 validation_tilt_friction_series_test:170
            validation_calibrate_test:170 validation_tilt_rolling_series_test:125 validation_pile_test:40
-           validation_roll_coupled_test:30 cli_exe_sweep_test:15 core_observer_test:15 cli_test:15)
+           validation_roll_coupled_test:30 cli_exe_sweep_test:15 core_observer_test:15 cli_test:15
+           core_tilt_services_test:15)
   string(REPLACE ":" ";" p ${tc})
   list(GET p 0 t)
   list(GET p 1 c)

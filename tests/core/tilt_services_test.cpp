@@ -100,6 +100,17 @@ void expectConsistentCalibration(const assess::CalibrationRequest& req, const as
   EXPECT_TRUE(fs::exists(dir / "final" / "result.json"));
 }
 
+/// Runs the calibration into a fresh folder `name` and checks it and its files.
+assess::CalibrationResult runAndCheck(assess::CalibrationRequest& req, const std::string& name) {
+  const fs::path dir = freshDir(name);
+  req.outDir = dir.string();
+  assess::NullProgress p;
+  assess::CancelToken c;
+  auto r = assess::runCalibration(req, p, c);
+  expectConsistentCalibration(req, r, dir);
+  return r;
+}
+
 /// Cancels the run at the first progress report whose stage starts with `prefix`.
 class CancelAtStage final : public assess::ProgressSink {
  public:
@@ -121,12 +132,7 @@ TEST(CalibrationService, OneParameterSearchKeepsItsBudgetAndWritesItsFiles) {
   req.measuredRepose = 24.0 * core::kDegToRad;
   req.vary = {{assess::CalibrationParameter::Friction, 0.0, 0.6}};
   req.maxEvaluations = 3;
-  const fs::path dir = freshDir("one");
-  req.outDir = dir.string();
-  assess::NullProgress p;
-  assess::CancelToken c;
-  const auto r = assess::runCalibration(req, p, c);
-  expectConsistentCalibration(req, r, dir);
+  const auto r = runAndCheck(req, "one");
   EXPECT_DOUBLE_EQ(r.targetRepose, req.measuredRepose);  // a tilting-box value: not converted
 }
 
@@ -140,12 +146,7 @@ TEST(CalibrationService, TwoParameterSearchKeepsItsBudgetAndWritesItsFiles) {
   req.vary = {{assess::CalibrationParameter::Friction, 0.0, 0.8},
               {assess::CalibrationParameter::RollingFriction, 0.0, 0.3}};
   req.maxEvaluations = 4;  // the Jacobian's three, then one Broyden step
-  const fs::path dir = freshDir("two");
-  req.outDir = dir.string();
-  assess::NullProgress p;
-  assess::CancelToken c;
-  const auto r = assess::runCalibration(req, p, c);
-  expectConsistentCalibration(req, r, dir);
+  const auto r = runAndCheck(req, "two");
   EXPECT_EQ(r.parameterUncertainty.size(), 2u);
 }
 
