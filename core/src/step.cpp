@@ -24,30 +24,14 @@ constexpr std::size_t kSlabs = 16;    // fixed particle slabs for the pair pass 
 
 struct StageTimer {
   double* slot;
-  Clock::time_point t0;
-  explicit StageTimer(double* s) : slot(s) {
-    if (slot) t0 = Clock::now();  // no clock read per stage when nothing is timed
-  }
+  Clock::time_point t0 = Clock::now();
+  explicit StageTimer(double* s) : slot(s) {}
   ~StageTimer() {
     if (slot) *slot += std::chrono::duration<double>(Clock::now() - t0).count();
   }
 };
 
 inline std::size_t nChunks(std::size_t n) { return (n + kChunk - 1) / kChunk; }
-
-// The hot loop bodies are inlined into both twins below, so that the serial twin is compiled
-// as the loop it replaces (a call per slab would cost registers across the pair loop).
-#if defined(__GNUC__)
-#define BULKSHIFT_ALWAYS_INLINE __attribute__((always_inline))
-#else
-#define BULKSHIFT_ALWAYS_INLINE
-#endif
-
-// Every parallel loop below has a serial twin taken when the step runs on one thread: an
-// OpenMP region of one thread still builds a team and ends each barrier with a futex wake
-// (a system call): a tenth of the step's time on a bed of 66 grains, 3 % at 300. The twin
-// does the same iterations in the same order on the same data, so the results are the same
-// bits (the per-chunk and per-slab partial sums are what makes any thread count agree).
 
 // Sum of per-chunk partials in chunk order.
 inline double sumChunks(const std::vector<double>& c, std::size_t n) {
@@ -172,7 +156,14 @@ void rebuildLists(const Model& m, State& s, Workspace& ws, const std::vector<std
     sbx0[k] = std::min(ws.segA[k].x(), ws.segB[k].x()); sbx1[k] = std::max(ws.segA[k].x(), ws.segB[k].x());
     sby0[k] = std::min(ws.segA[k].y(), ws.segB[k].y()); sby1[k] = std::max(ws.segA[k].y(), ws.segB[k].y());
   }
-  auto scan = [&](int tid, int nt) {
+#pragma omp parallel num_threads(T)
+  {
+#if BULKSHIFT_HAVE_OPENMP
+    const int tid = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+#else
+    const int tid = 0, nt = 1;
+#endif
     const std::size_t lo = n * tid / nt, hi = n * (tid + 1) / nt;
     auto& LI = li[tid];
     auto& LJ = lj[tid];
@@ -216,18 +207,6 @@ void rebuildLists(const Model& m, State& s, Workspace& ws, const std::vector<std
         }
       }
     }
-  };
-  if (T > 1) {
-#pragma omp parallel num_threads(T)
-    {
-#if BULKSHIFT_HAVE_OPENMP
-      scan(omp_get_thread_num(), omp_get_num_threads());
-#else
-      scan(0, 1);
-#endif
-    }
-  } else {
-    scan(0, 1);
   }
   // Concatenate in thread order (= ascending i) and transfer the history.
   PairTable np;
@@ -241,10 +220,11 @@ void rebuildLists(const Model& m, State& s, Workspace& ws, const std::vector<std
   np.xiT.assign(total, 0.0);
   np.mR.assign(total, 0.0);
   const PairTable& op = s.pairs;
-  auto transfer = [&](std::size_t p) {
+#pragma omp parallel for num_threads(T) schedule(static)
+  for (std::size_t p = 0; p < total; ++p) {
     const std::uint32_t oa = oldIndex(np.i[p]), ob = oldIndex(np.j[p]);
     const std::uint32_t lo = std::min(oa, ob), hi = std::max(oa, ob);
-    if (lo + 1 >= oldPairStart.size()) return;
+    if (lo + 1 >= oldPairStart.size()) continue;
     for (std::uint32_t q = oldPairStart[lo]; q < oldPairStart[lo + 1]; ++q) {
       if (op.j[q] == hi) {
         // xi_t is unchanged when i and j swap (n and t both flip); the rolling torque on
@@ -254,12 +234,6 @@ void rebuildLists(const Model& m, State& s, Workspace& ws, const std::vector<std
         break;
       }
     }
-  };
-  if (T > 1) {
-#pragma omp parallel for num_threads(T) schedule(static)
-    for (std::size_t p = 0; p < total; ++p) transfer(p);
-  } else {
-    for (std::size_t p = 0; p < total; ++p) transfer(p);
   }
   WallPairTable nw;
   for (int t = 0; t < T; ++t) {
@@ -349,16 +323,11 @@ bool needsRebuild(const Model& m, const State& s, const Workspace& ws) {
   const double p0x = ws.refPose.pivotWorld.x(), p0y = ws.refPose.pivotWorld.y();
   const double p1x = s.container.pivotWorld.x(), p1y = s.container.pivotWorld.y();
   double maxd2 = 0.0;
-  auto moved2 = [&](std::size_t k) {
+#pragma omp parallel for num_threads(ws.threads) reduction(max : maxd2) schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
     const double qx = ws.refX[k] - p0x, qy = ws.refY[k] - p0y;
     const double dx = s.x[k] - (p1x + c * qx - sn * qy), dy = s.y[k] - (p1y + sn * qx + c * qy);
-    return dx * dx + dy * dy;
-  };
-  if (ws.threads > 1) {
-#pragma omp parallel for num_threads(ws.threads) reduction(max : maxd2) schedule(static)
-    for (std::size_t k = 0; k < n; ++k) maxd2 = std::max(maxd2, moved2(k));
-  } else {
-    for (std::size_t k = 0; k < n; ++k) maxd2 = std::max(maxd2, moved2(k));  // max: exact in any order
+    maxd2 = std::max(maxd2, dx * dx + dy * dy);
   }
   const double half = 0.5 * m.skin;
   return maxd2 > half * half;
@@ -519,18 +488,9 @@ struct ForcePass {
     ws.chunkB.assign(npart, 0.0);  // elastic
     ws.chunkC.assign(nslab, 0.0);  // drag work
     ws.coordination.assign(n, 0);
-    ws.chunkMax.assign(npart, 0.0);
-    ws.slabV2.assign(nslab, 0.0);
-    ws.chunkArg.assign(npart, 0);
-    ws.chunkCount.assign(npart, 0);
-    ws.slabEscaped.assign(nslab, 0);
-    ws.slabBad.assign(nslab, 0);
-    auto& chunkMax = ws.chunkMax;
-    auto& slabV2 = ws.slabV2;
-    auto& chunkArg = ws.chunkArg;
-    auto& chunkCount = ws.chunkCount;
-    auto& slabEscaped = ws.slabEscaped;
-    auto& slabBad = ws.slabBad;
+    std::vector<double> chunkMax(npart, 0.0), slabV2(nslab, 0.0);
+    std::vector<std::uint32_t> chunkArg(npart, 0), chunkCount(npart, 0), slabEscaped(nslab, 0);
+    std::vector<int> slabBad(nslab, 0);
     const double gxv = in.gravity.x(), gyv = in.gravity.y();
     const double drag = in.dragTime > 0.0 ? 1.0 / in.dragTime : 0.0;
     const double h = 0.5 * dt;
@@ -544,113 +504,106 @@ struct ForcePass {
     //   then walks its own pairs in order, computing internal ones and scattering to both
     //   ends, taking stored cross results for the i end; then per particle its walls,
     //   gravity, drag and (in a step) the half kick.
-    auto crossPass = [&](std::size_t k) BULKSHIFT_ALWAYS_INLINE {
-      double diss = 0.0, el = 0.0, cmax = 0.0;
-      std::uint32_t carg = 0, cnt = 0;
-      for (std::uint32_t c = ws.crossStart[k]; c < ws.crossStart[k + 1]; ++c) {
-        const std::uint32_t p = ws.cross[c];
-        double ovr = 0.0;
-        const bool t = pair(p, ws.pfx[c], ws.pfy[c], ws.ptqi[c], ws.ptqj[c], diss, el, ovr);
-        ws.touch[p] = t;
-        if (t) {
+#pragma omp parallel num_threads(T)
+    {
+#pragma omp for schedule(dynamic, 1)
+      for (std::size_t k = 0; k < nslab; ++k) {
+        double diss = 0.0, el = 0.0, cmax = 0.0;
+        std::uint32_t carg = 0, cnt = 0;
+        for (std::uint32_t c = ws.crossStart[k]; c < ws.crossStart[k + 1]; ++c) {
+          const std::uint32_t p = ws.cross[c];
+          double ovr = 0.0;
+          const bool t = pair(p, ws.pfx[c], ws.pfy[c], ws.ptqi[c], ws.ptqj[c], diss, el, ovr);
+          ws.touch[p] = t;
+          if (t) {
+            ++cnt;
+            if (ovr > cmax) { cmax = ovr; carg = p; }
+          }
+        }
+        ws.chunkA[3 * k] = diss; ws.chunkB[3 * k] = el; chunkMax[3 * k] = cmax; chunkArg[3 * k] = carg;
+        chunkCount[3 * k] = cnt;
+      }
+#pragma omp for schedule(dynamic, 1)
+      for (std::size_t k = 0; k < nslab; ++k) {
+        const std::uint32_t lo = ws.slabStart[k], hi = ws.slabStart[k + 1];
+        for (std::uint32_t a = lo; a < hi; ++a) { s.fx[a] = 0.0; s.fy[a] = 0.0; s.torque[a] = 0.0; }
+        for (std::uint32_t q = ws.inStart[k]; q < ws.inStart[k + 1]; ++q) {
+          const std::uint32_t c = ws.incoming[q];
+          const std::uint32_t p = ws.cross[c];
+          if (!ws.touch[p]) continue;
+          const std::uint32_t j = s.pairs.j[p];
+          s.fx[j] += -ws.pfx[c]; s.fy[j] += -ws.pfy[c]; s.torque[j] += ws.ptqj[c];
+          ++ws.coordination[j];
+        }
+        double diss = 0.0, el = 0.0, cmax = 0.0;
+        std::uint32_t carg = 0, cnt = 0;
+        std::uint32_t nextCross = ws.crossStart[k];
+        const std::uint32_t crossEnd = ws.crossStart[k + 1];
+        for (std::uint32_t p = ws.pairStart[lo]; p < ws.pairStart[hi]; ++p) {
+          const std::uint32_t i = s.pairs.i[p];
+          if (nextCross < crossEnd && ws.cross[nextCross] == p) {
+            const std::uint32_t c = nextCross++;
+            if (!ws.touch[p]) continue;
+            s.fx[i] += ws.pfx[c]; s.fy[i] += ws.pfy[c]; s.torque[i] += ws.ptqi[c];
+            ++ws.coordination[i];
+            continue;
+          }
+          double fx, fy, ti, tj, ovr;
+          if (!pair(p, fx, fy, ti, tj, diss, el, ovr)) continue;
+          const std::uint32_t j = s.pairs.j[p];
+          s.fx[i] += fx; s.fy[i] += fy; s.torque[i] += ti;
+          s.fx[j] += -fx; s.fy[j] += -fy; s.torque[j] += tj;
+          ++ws.coordination[i];
+          ++ws.coordination[j];
           ++cnt;
           if (ovr > cmax) { cmax = ovr; carg = p; }
         }
-      }
-      ws.chunkA[3 * k] = diss; ws.chunkB[3 * k] = el; chunkMax[3 * k] = cmax; chunkArg[3 * k] = carg;
-      chunkCount[3 * k] = cnt;
-    };
-    auto slabPass = [&](std::size_t k) BULKSHIFT_ALWAYS_INLINE {
-      const std::uint32_t lo = ws.slabStart[k], hi = ws.slabStart[k + 1];
-      for (std::uint32_t a = lo; a < hi; ++a) { s.fx[a] = 0.0; s.fy[a] = 0.0; s.torque[a] = 0.0; }
-      for (std::uint32_t q = ws.inStart[k]; q < ws.inStart[k + 1]; ++q) {
-        const std::uint32_t c = ws.incoming[q];
-        const std::uint32_t p = ws.cross[c];
-        if (!ws.touch[p]) continue;
-        const std::uint32_t j = s.pairs.j[p];
-        s.fx[j] += -ws.pfx[c]; s.fy[j] += -ws.pfy[c]; s.torque[j] += ws.ptqj[c];
-        ++ws.coordination[j];
-      }
-      double diss = 0.0, el = 0.0, cmax = 0.0;
-      std::uint32_t carg = 0, cnt = 0;
-      std::uint32_t nextCross = ws.crossStart[k];
-      const std::uint32_t crossEnd = ws.crossStart[k + 1];
-      for (std::uint32_t p = ws.pairStart[lo]; p < ws.pairStart[hi]; ++p) {
-        const std::uint32_t i = s.pairs.i[p];
-        if (nextCross < crossEnd && ws.cross[nextCross] == p) {
-          const std::uint32_t c = nextCross++;
-          if (!ws.touch[p]) continue;
-          s.fx[i] += ws.pfx[c]; s.fy[i] += ws.pfy[c]; s.torque[i] += ws.ptqi[c];
-          ++ws.coordination[i];
-          continue;
+        ws.chunkA[3 * k + 1] = diss; ws.chunkB[3 * k + 1] = el; chunkMax[3 * k + 1] = cmax; chunkArg[3 * k + 1] = carg;
+        chunkCount[3 * k + 1] = cnt;
+        // The slab's particles are complete but for walls and body forces.
+        double wdiss = 0.0, wel = 0.0, wmax = 0.0, dw = 0.0, v2max = 0.0;
+        std::uint32_t warg = 0, wcnt = 0, esc = 0;
+        int bad = 0;
+        for (std::uint32_t a = lo; a < hi; ++a) {
+          for (std::uint32_t p = ws.wallStart[a]; p < ws.wallStart[a + 1]; ++p) {
+            double ovr = 0.0;
+            const bool t = wall(p, ws.wfx[p], ws.wfy[p], ws.wtq[p], ws.wcx[p], ws.wcy[p], wdiss, wel, ovr);
+            ws.wtouch[p] = t;
+            if (!t) continue;
+            s.fx[a] += ws.wfx[p]; s.fy[a] += ws.wfy[p]; s.torque[a] += ws.wtq[p];
+            ++ws.coordination[a];
+            ++wcnt;
+            if (ovr > wmax) { wmax = ovr; warg = p; }
+          }
+          const double im = s.invMass[a], mass = ws.mass[a];
+          s.fx[a] += mass * gxv;
+          s.fy[a] += mass * gyv;
+          if (drag > 0.0) {
+            // Settling drag (documented settling phase only), on the mid-step velocity.
+            const double dfx = -mass * drag * s.vx[a], dfy = -mass * drag * s.vy[a];
+            s.fx[a] += dfx;
+            s.fy[a] += dfy;
+            const double dtq = -ws.inertia[a] * drag * s.omega[a];
+            s.torque[a] += dtq;
+            dw += (dfx * s.vx[a] + dfy * s.vy[a] + dtq * s.omega[a]) * dt;
+          }
+          if (kick) {
+            s.vx[a] += h * im * s.fx[a];
+            s.vy[a] += h * im * s.fy[a];
+            s.omega[a] += h * s.invInertia[a] * s.torque[a];
+            if (!std::isfinite(s.vx[a] + s.vy[a] + s.omega[a] + s.x[a] + s.y[a])) bad = 1;
+            v2max = std::max(v2max, s.vx[a] * s.vx[a] + s.vy[a] * s.vy[a]);
+            const double ex = s.x[a] - px, ey = s.y[a] - py;
+            esc += ex * ex + ey * ey > reach2;
+          }
         }
-        double fx, fy, ti, tj, ovr;
-        if (!pair(p, fx, fy, ti, tj, diss, el, ovr)) continue;
-        const std::uint32_t j = s.pairs.j[p];
-        s.fx[i] += fx; s.fy[i] += fy; s.torque[i] += ti;
-        s.fx[j] += -fx; s.fy[j] += -fy; s.torque[j] += tj;
-        ++ws.coordination[i];
-        ++ws.coordination[j];
-        ++cnt;
-        if (ovr > cmax) { cmax = ovr; carg = p; }
+        ws.chunkA[3 * k + 2] = wdiss; ws.chunkB[3 * k + 2] = wel; chunkMax[3 * k + 2] = wmax; chunkArg[3 * k + 2] = warg;
+        chunkCount[3 * k + 2] = wcnt;
+        ws.chunkC[k] = dw;
+        slabV2[k] = v2max;
+        slabEscaped[k] = esc;
+        slabBad[k] = bad;
       }
-      ws.chunkA[3 * k + 1] = diss; ws.chunkB[3 * k + 1] = el; chunkMax[3 * k + 1] = cmax; chunkArg[3 * k + 1] = carg;
-      chunkCount[3 * k + 1] = cnt;
-      // The slab's particles are complete but for walls and body forces.
-      double wdiss = 0.0, wel = 0.0, wmax = 0.0, dw = 0.0, v2max = 0.0;
-      std::uint32_t warg = 0, wcnt = 0, esc = 0;
-      int bad = 0;
-      for (std::uint32_t a = lo; a < hi; ++a) {
-        for (std::uint32_t p = ws.wallStart[a]; p < ws.wallStart[a + 1]; ++p) {
-          double ovr = 0.0;
-          const bool t = wall(p, ws.wfx[p], ws.wfy[p], ws.wtq[p], ws.wcx[p], ws.wcy[p], wdiss, wel, ovr);
-          ws.wtouch[p] = t;
-          if (!t) continue;
-          s.fx[a] += ws.wfx[p]; s.fy[a] += ws.wfy[p]; s.torque[a] += ws.wtq[p];
-          ++ws.coordination[a];
-          ++wcnt;
-          if (ovr > wmax) { wmax = ovr; warg = p; }
-        }
-        const double im = s.invMass[a], mass = ws.mass[a];
-        s.fx[a] += mass * gxv;
-        s.fy[a] += mass * gyv;
-        if (drag > 0.0) {
-          // Settling drag (documented settling phase only), on the mid-step velocity.
-          const double dfx = -mass * drag * s.vx[a], dfy = -mass * drag * s.vy[a];
-          s.fx[a] += dfx;
-          s.fy[a] += dfy;
-          const double dtq = -ws.inertia[a] * drag * s.omega[a];
-          s.torque[a] += dtq;
-          dw += (dfx * s.vx[a] + dfy * s.vy[a] + dtq * s.omega[a]) * dt;
-        }
-        if (kick) {
-          s.vx[a] += h * im * s.fx[a];
-          s.vy[a] += h * im * s.fy[a];
-          s.omega[a] += h * s.invInertia[a] * s.torque[a];
-          if (!std::isfinite(s.vx[a] + s.vy[a] + s.omega[a] + s.x[a] + s.y[a])) bad = 1;
-          v2max = std::max(v2max, s.vx[a] * s.vx[a] + s.vy[a] * s.vy[a]);
-          const double ex = s.x[a] - px, ey = s.y[a] - py;
-          esc += ex * ex + ey * ey > reach2;
-        }
-      }
-      ws.chunkA[3 * k + 2] = wdiss; ws.chunkB[3 * k + 2] = wel; chunkMax[3 * k + 2] = wmax; chunkArg[3 * k + 2] = warg;
-      chunkCount[3 * k + 2] = wcnt;
-      ws.chunkC[k] = dw;
-      slabV2[k] = v2max;
-      slabEscaped[k] = esc;
-      slabBad[k] = bad;
-    };
-    if (T > 1) {
-#pragma omp parallel num_threads(T)
-      {
-#pragma omp for schedule(dynamic, 1)
-        for (std::size_t k = 0; k < nslab; ++k) crossPass(k);
-#pragma omp for schedule(dynamic, 1)
-        for (std::size_t k = 0; k < nslab; ++k) slabPass(k);
-      }
-    } else {
-      for (std::size_t k = 0; k < nslab; ++k) crossPass(k);
-      for (std::size_t k = 0; k < nslab; ++k) slabPass(k);
     }
     // Serial: the loads on the container per segment (wall-pair order) and the wall work.
     WallLoads& L = ws.loads;
@@ -745,16 +698,14 @@ void halfKickAndDrift(const Model& m, State& s, Workspace& ws, const StepInputs&
   const double dt = m.dt, h = 0.5 * m.dt;
   const std::size_t n = s.size();
   const std::size_t nc = nChunks(n);
-  ws.driftWx.assign(nc, 0.0);
-  ws.driftWy.assign(nc, 0.0);
-  auto& wgx = ws.driftWx;
-  auto& wgy = ws.driftWy;
+  std::vector<double> wgx(nc, 0.0), wgy(nc, 0.0);
   ws.vpx.resize(n);
   ws.vpy.resize(n);
   ws.wp.resize(n);
   if (!ws.valid || ws.mass.size() != n) particleConstants(s, ws);
   const double* mass = ws.mass.data();
-  auto chunk = [&](std::size_t c) BULKSHIFT_ALWAYS_INLINE {
+#pragma omp parallel for num_threads(ws.threads) schedule(static)
+  for (std::size_t c = 0; c < nc; ++c) {
     double sx = 0.0, sy = 0.0;
     const std::size_t hi = std::min(n, (c + 1) * kChunk);
     for (std::size_t k = c * kChunk; k < hi; ++k) {
@@ -775,12 +726,6 @@ void halfKickAndDrift(const Model& m, State& s, Workspace& ws, const StepInputs&
     }
     wgx[c] = sx;
     wgy[c] = sy;
-  };
-  if (ws.threads > 1) {
-#pragma omp parallel for num_threads(ws.threads) schedule(static)
-    for (std::size_t c = 0; c < nc; ++c) chunk(c);
-  } else {
-    for (std::size_t c = 0; c < nc; ++c) chunk(c);
   }
   // Work of gravity over the step: m g_mid . dx (exact for constant gravity).
   const Vec2 gmid = 0.5 * (s.gravity + in.gravity);

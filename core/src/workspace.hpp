@@ -38,12 +38,6 @@ struct Workspace {
   std::vector<Vec2> segA, segB;
   // Fixed-size chunk partial sums (thread-count independent reductions).
   std::vector<double> chunkA, chunkB, chunkC;
-  // Per-slab scratch of the force pass (largest overlap, its pair, contact counts, speeds,
-  // escapes, non-finite flags) and per-chunk gravity work of the drift: kept here so that a
-  // step allocates nothing.
-  std::vector<double> chunkMax, slabV2, driftWx, driftWy;
-  std::vector<std::uint32_t> chunkArg, chunkCount, slabEscaped;
-  std::vector<int> slabBad;
   std::vector<std::uint16_t> coordination;
   WallLoads loads;
   double elastic = 0.0;        ///< J, stored in the contacts after the last force pass
