@@ -49,6 +49,11 @@ assess::TiltRequest tinyBox(std::vector<std::string> sets = {}) {
   return assess::loadTiltCase(source("examples/quick-tilt.json"), sets);
 }
 
+/// A low-friction material without rolling resistance: it fails early (about 20-30 deg
+/// here), which keeps the runs short.
+const std::vector<std::string> kLowFriction{"/material/friction=0.1", "/material/rolling_friction=0",
+                                            "/contact/rolling=none"};
+
 fs::path freshDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("bulkshift-services-test-" + name);
   fs::remove_all(d);
@@ -128,7 +133,7 @@ class CancelAtStage final : public assess::ProgressSink {
 
 TEST(CalibrationService, OneParameterSearchKeepsItsBudgetAndWritesItsFiles) {
   assess::CalibrationRequest req;
-  req.tilt = tinyBox({"/material/friction=0.1", "/material/rolling_friction=0", "/contact/rolling=none"});
+  req.tilt = tinyBox(kLowFriction);
   req.measuredRepose = 24.0 * core::kDegToRad;
   req.vary = {{assess::CalibrationParameter::Friction, 0.0, 0.6}};
   req.maxEvaluations = 3;
@@ -154,7 +159,7 @@ TEST(CalibrationService, CancelledSearchWritesTheEvaluationsSoFarMarkedIncomplet
   // A shipboard (cone) measurement, converted first: alpha_t = alpha_s + 3 deg (IMSBC
   // Appendix 2, 2.2; unverified, rules.md 1.8 [R]).
   assess::CalibrationRequest req;
-  req.tilt = tinyBox({"/material/friction=0.1", "/material/rolling_friction=0", "/contact/rolling=none"});
+  req.tilt = tinyBox(kLowFriction);
   req.measuredRepose = 21.0 * core::kDegToRad;
   req.method = assess::ReposeMethod::Shipboard;
   req.vary = {{assess::CalibrationParameter::Friction, 0.0, 0.6}};
@@ -175,7 +180,7 @@ TEST(CalibrationService, CancelledSearchWritesTheEvaluationsSoFarMarkedIncomplet
 
 TEST(RateStudyService, ConvergenceModeHalvesTheRateAndWritesItsFiles) {
   assess::RateStudyRequest req;
-  req.base = tinyBox({"/material/friction=0.1", "/material/rolling_friction=0", "/contact/rolling=none"});
+  req.base = tinyBox(kLowFriction);
   req.rates = {32.0 * core::kDegToRad};
   req.converge = true;
   req.maxRates = 2;
