@@ -16,6 +16,7 @@
 #include "bulkshift/assess/output_dir.hpp"
 #include "bulkshift/assess/progress.hpp"
 #include "bulkshift/assess/roll.hpp"
+#include "bulkshift/assess/sweep_grid.hpp"
 #include "bulkshift/core/container.hpp"
 #include "bulkshift/core/material.hpp"
 
@@ -640,4 +641,50 @@ TEST(SweepProgress, ARunningCaseMovesTheOverallFraction) {
   EXPECT_GE(during, 3) << rec.calls.size() << " progress calls";
   ASSERT_FALSE(rec.calls.empty());
   EXPECT_DOUBLE_EQ(rec.calls.back().first, 1.0);
+}
+
+// The sweep grid LO:HI:STEP gives the decimal values it stands for, the same doubles as the
+// list form: 2.3 + 2 x 0.2 in floating point is 2.6999999999999997, which is not the 2.7 of
+// "--omega 2.7", so a grid sweep would name and fingerprint a different case and run it
+// again instead of reusing the list's. Exact equality is the point (no tolerance): the
+// values are compared with std::stod of their decimal text.
+TEST(SweepGrid, RangeGivesTheDecimalValues) {
+  using bulkshift::assess::parseSweepGrid;
+  const auto fig5 = parseSweepGrid("omega", "2.3:6.5:0.2", false);
+  ASSERT_EQ(fig5.size(), 22u);
+  for (int k = 0; k < 22; ++k) {
+    const std::string text = std::to_string(23 + 2 * k);  // tenths: "23", "25", ...
+    const double decimal = std::stod(text.substr(0, text.size() - 1) + "." + text.back());
+    EXPECT_EQ(fig5[k], decimal) << "value " << k;
+  }
+  EXPECT_EQ(fig5[2], std::stod("2.7"));
+  EXPECT_EQ(fig5[4], std::stod("3.1"));
+  EXPECT_EQ(fig5, parseSweepGrid("omega", "2.3,2.5,2.7,2.9,3.1,3.3,3.5,3.7,3.9,4.1,4.3,4.5,4.7,4.9,5.1,5.3,5.5,5.7,5.9,6.1,6.3,6.5", false));
+  // The grids: every value the decimal one, HI included when on the grid.
+  EXPECT_EQ(parseSweepGrid("amplitude", "0.005:0.02:0.005", true), (std::vector<double>{0.005, 0.01, 0.015, 0.02}));
+  EXPECT_EQ(parseSweepGrid("omega", "0.1:0.3:0.1", false), (std::vector<double>{0.1, 0.2, 0.3}));
+  EXPECT_EQ(parseSweepGrid("omega", "2.30:2.5:0.1", false), (std::vector<double>{2.3, 2.4, 2.5}));
+  EXPECT_EQ(parseSweepGrid("omega", "4:6:1", false), (std::vector<double>{4, 5, 6}));
+  EXPECT_EQ(parseSweepGrid("omega", "1:2:0.3", false), (std::vector<double>{1, 1.3, 1.6, 1.9}));  // HI off the grid
+  EXPECT_EQ(parseSweepGrid("amplitude", "0:0.01:0.005", true), (std::vector<double>{0, 0.005, 0.01}));
+  EXPECT_EQ(parseSweepGrid("omega", "4.4:4.4:0.1", false), (std::vector<double>{4.4}));
+  // Exponent form: LO + k STEP as before (not a decimal grid).
+  const auto e = parseSweepGrid("amplitude", "1e-3:3e-3:1e-3", true);
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_EQ(e[1], 1e-3 + 1e-3);
+  EXPECT_EQ(e[2], 1e-3 + 2 * 1e-3);
+  // The messages are unchanged.
+  auto message = [](const std::string& text) {
+    try {
+      (void)parseSweepGrid("omega", text, false);
+    } catch (const core::InputError& x) {
+      return std::string(x.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("5:4:1"), "error: --omega: expected LO:HI:STEP with HI >= LO and STEP > 0, got \"5:4:1\"");
+  EXPECT_EQ(message("1:2:0"), "error: --omega: expected LO:HI:STEP with HI >= LO and STEP > 0, got \"1:2:0\"");
+  EXPECT_EQ(message("0:1:0.5"), "error: --omega: expected numbers > 0, got \"0:1:0.5\"");
+  EXPECT_EQ(message("1:100000000:1"), "error: --omega: more than 100000 values in \"1:100000000:1\"");
+  EXPECT_EQ(message("1:2:x"), "error: --omega: expected a number, got \"x\"");
 }

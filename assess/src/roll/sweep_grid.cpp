@@ -1,6 +1,7 @@
 // Sweep value lists (sweep_grid.hpp): the grammar and the messages of `bulkshift sweep`.
 #include "bulkshift/assess/sweep_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 
@@ -39,6 +40,50 @@ double number(const std::string& option, const std::string& text) {
   return v;
 }
 
+/// The number of digits after the point of a number written in plain decimal form
+/// ("2.30" -> 2, "4" -> 0, " +.5" -> 1), or -1 for any other form (an exponent, hex, inf).
+int decimals(const std::string& text) {
+  std::size_t i = text.find_first_not_of(" \t\n\v\f\r");  // what std::stod skips
+  if (i == std::string::npos) return -1;
+  if (text[i] == '+' || text[i] == '-') ++i;
+  int after = -1;  // -1 until the point
+  bool digit = false;
+  for (; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '.' && after < 0) {
+      after = 0;
+    } else if (c >= '0' && c <= '9') {
+      digit = true;
+      if (after >= 0) ++after;
+    } else {
+      return -1;
+    }
+  }
+  if (!digit) return -1;
+  return after < 0 ? 0 : after;
+}
+
+/// LO, LO + STEP, ... up to HI as the decimal numbers they stand for: with d the most
+/// digits after the point among the three, each value is the integer L + k S (L, S, H =
+/// the inputs times 10^d, exact) divided by 10^d, which is the double nearest to the decimal
+/// value (both operands are exact, and the division rounds once), so "2.3:6.5:0.2" gives
+/// the same 2.7 as the list "2.7" does. Returns false (and leaves `v` empty) when an input
+/// is not in plain decimal form or its scaled value would not be an exact integer.
+bool decimalGrid(const std::string& loText, const std::string& hiText, const std::string& stText, double lo, double hi,
+                 double st, std::vector<double>& v) {
+  const int d = std::max({decimals(loText), decimals(hiText), decimals(stText)});
+  if (std::min({decimals(loText), decimals(hiText), decimals(stText)}) < 0 || d > 15) return false;
+  const double scale = std::pow(10.0, d);  // exact for d <= 22
+  const double limit = 9007199254740992.0;  // 2^53: integers up to here are exact
+  const double ls = std::nearbyint(lo * scale), hs = std::nearbyint(hi * scale), ss = std::nearbyint(st * scale);
+  if (!(std::fabs(ls) < limit && std::fabs(hs) < limit && ss >= 1 && ss < limit)) return false;
+  const auto L = static_cast<long long>(ls), H = static_cast<long long>(hs), S = static_cast<long long>(ss);
+  const long long n = (H - L) / S;
+  if (n > 100000) return false;  // (the caller refuses more, by its own count)
+  for (long long k = 0; k <= n; ++k) v.push_back(static_cast<double>(L + k * S) / scale);
+  return true;
+}
+
 }  // namespace
 
 std::vector<double> parseSweepGrid(const std::string& option, const std::string& text, bool allowZero) {
@@ -49,8 +94,10 @@ std::vector<double> parseSweepGrid(const std::string& option, const std::string&
     if (!(st > 0) || hi < lo) bad(option, "expected LO:HI:STEP with HI >= LO and STEP > 0, got \"" + text + "\"");
     const double count = std::floor((hi - lo) / st + 1e-9);
     if (count > 100000) bad(option, "more than 100000 values in \"" + text + "\"");
-    const int n = static_cast<int>(count);
-    for (int k = 0; k <= n; ++k) v.push_back(lo + k * st);
+    if (!decimalGrid(range[0], range[1], range[2], lo, hi, st, v)) {
+      const int n = static_cast<int>(count);
+      for (int k = 0; k <= n; ++k) v.push_back(lo + k * st);
+    }
   } else if (range.size() == 1) {
     for (const auto& s : split(text, ',')) v.push_back(number(option, s));
   } else {

@@ -1,8 +1,9 @@
 #pragma once
 /// \file sweep_grid.hpp
 /// The value lists of a sweep as the front ends take them (`bulkshift sweep --omega`,
-/// `--amplitude`; bulkshift-gui's sweep page): "LO:HI:STEP" (LO, LO + STEP, ... up to HI)
-/// or a list "V,V,...".
+/// `--amplitude`; bulkshift-gui's sweep page): "LO:HI:STEP" (LO, LO + STEP, ... up to HI,
+/// as the decimal numbers they stand for when written in plain decimal form, so "2.3:6.5:0.2"
+/// and the list "2.3,2.5,2.7,..." give the same doubles) or a list "V,V,...".
 #include <string>
 #include <vector>
 
