@@ -668,6 +668,10 @@ TEST(SweepGrid, RangeGivesTheDecimalValues) {
   EXPECT_EQ(parseSweepGrid("omega", "1:2:0.3", false), (std::vector<double>{1, 1.3, 1.6, 1.9}));  // HI off the grid
   EXPECT_EQ(parseSweepGrid("amplitude", "0:0.01:0.005", true), (std::vector<double>{0, 0.005, 0.01}));
   EXPECT_EQ(parseSweepGrid("omega", "4.4:4.4:0.1", false), (std::vector<double>{4.4}));
+  // More digits than a double holds exactly once scaled: LO + k STEP, still in range.
+  const auto fine = parseSweepGrid("omega", "1.0000000000000001:1.0000000000000003:0.0000000000000001", false);
+  ASSERT_FALSE(fine.empty());
+  EXPECT_EQ(fine.front(), std::stod("1.0000000000000001"));
   // Exponent form: LO + k STEP as before (not a decimal grid).
   const auto e = parseSweepGrid("amplitude", "1e-3:3e-3:1e-3", true);
   ASSERT_EQ(e.size(), 3u);

@@ -74,7 +74,9 @@ bool decimalGrid(const std::string& loText, const std::string& hiText, const std
   const int d = std::max({decimals(loText), decimals(hiText), decimals(stText)});
   if (std::min({decimals(loText), decimals(hiText), decimals(stText)}) < 0 || d > 15) return false;
   const double scale = std::pow(10.0, d);  // exact for d <= 22
-  const double limit = 9007199254740992.0;  // 2^53: integers up to here are exact
+  // 2^50: below it the scaled input (the double nearest the decimal, times 10^d) is within
+  // 1/8 of its whole number, so rounding recovers it (up to 2^53 the error can reach 1).
+  const double limit = 1125899906842624.0;
   const double ls = std::nearbyint(lo * scale), hs = std::nearbyint(hi * scale), ss = std::nearbyint(st * scale);
   if (!(std::fabs(ls) < limit && std::fabs(hs) < limit && ss >= 1 && ss < limit)) return false;
   const auto L = static_cast<long long>(ls), H = static_cast<long long>(hs), S = static_cast<long long>(ss);
