@@ -65,15 +65,17 @@ int decimals(const std::string& text) {
 
 /// LO, LO + STEP, ... up to HI as the decimal numbers they stand for: with d the most
 /// digits after the point among the three, each value is the integer L + k S (L, S, H =
-/// the inputs times 10^d, exact) divided by 10^d, which is the double nearest to the decimal
-/// value (both operands are exact, and the division rounds once), so "2.3:6.5:0.2" gives
-/// the same 2.7 as the list "2.7" does. Returns false (and leaves `v` empty) when an input
-/// is not in plain decimal form or its scaled value would not be an exact integer.
+/// the inputs times 10^d, rounded to whole numbers) divided by 10^d, which is the double
+/// nearest to the decimal value (both operands are exact, and the division rounds once), so
+/// "2.3:6.5:0.2" gives the same 2.7 as the list "2.7" does. Returns false (and leaves `v`
+/// empty) when an input is not in plain decimal form or its scaled value is too large.
 bool decimalGrid(const std::string& loText, const std::string& hiText, const std::string& stText, double lo, double hi,
                  double st, std::vector<double>& v) {
-  const int d = std::max({decimals(loText), decimals(hiText), decimals(stText)});
-  if (std::min({decimals(loText), decimals(hiText), decimals(stText)}) < 0 || d > 15) return false;
-  const double scale = std::pow(10.0, d);  // exact for d <= 22
+  const int dl = decimals(loText), dh = decimals(hiText), ds = decimals(stText);
+  const int d = std::max({dl, dh, ds});
+  if (std::min({dl, dh, ds}) < 0 || d > 15) return false;
+  double scale = 1.0;  // 10^d, exact (every power of ten up to 10^22 is a double)
+  for (int k = 0; k < d; ++k) scale *= 10.0;
   // 2^50: below it the scaled input (the double nearest the decimal, times 10^d) is within
   // 1/8 of its whole number, so rounding recovers it (up to 2^53 the error can reach 1).
   const double limit = 1125899906842624.0;
