@@ -62,7 +62,8 @@ QStringList rulesetEditions() {
   return out;
 }
 
-ReportPage::ReportPage(Project& project, QWidget* parent) : QWidget(parent), m_project(project) {
+ReportPage::ReportPage(Project& project, QWidget* parent)
+    : QWidget(parent), m_project(project), m_panel(this, tr("Stop the assessment (Esc)")) {
   auto* outer = new QVBoxLayout(this);
   auto* bar = new QHBoxLayout;
   m_assess = new QPushButton(tr("&Assess condition"), this);
@@ -72,29 +73,20 @@ ReportPage::ReportPage(Project& project, QWidget* parent) : QWidget(parent), m_p
   for (const char* m : {"none", "tilt", "roll", "all"}) m_simulate->addItem(tr("simulate: %1").arg(QLatin1String(m)), QString::fromLatin1(m));
   m_simulate->setToolTip(tr("Which simulations the assessment runs (bulkshift assess --simulate): none, the virtual "
                             "tilting test, the coupled roll, or both; by default the condition's /simulations/mode"));
-  m_cancel = new QPushButton(tr("Cancel"), this);
-  m_cancel->setEnabled(false);
-  m_cancel->setToolTip(tr("Stop the assessment (Esc)"));
-  m_progress = new QProgressBar(this);
-  m_progress->setRange(0, 1000);
-  m_stage = new QLabel(this);
   auto* refreshButton = new QPushButton(tr("Refresh"), this);
   refreshButton->setToolTip(tr("Rebuild the report from the project (the last assessment, or the results)"));
   bar->addWidget(m_assess);
   bar->addWidget(m_simulate);
-  bar->addWidget(m_cancel);
-  bar->addWidget(m_progress, 1);
-  bar->addWidget(m_stage);
+  bar->addWidget(m_panel.cancelButton());
+  bar->addWidget(m_panel.progress(), 1);
+  bar->addWidget(m_panel.stage());
   bar->addWidget(refreshButton);
   outer->addLayout(bar);
   m_note = new QLabel(this);
   m_note->setWordWrap(true);
   m_note->setStyleSheet(QStringLiteral("color: #805000;"));
   outer->addWidget(m_note);
-  m_status = new QLabel(this);
-  m_status->setWordWrap(true);
-  m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  outer->addWidget(m_status);
+  outer->addWidget(m_panel.status());
   m_preview = new QTextBrowser(this);
   m_preview->setOpenLinks(false);
   outer->addWidget(m_preview, 1);
@@ -103,9 +95,8 @@ ReportPage::ReportPage(Project& project, QWidget* parent) : QWidget(parent), m_p
     QString e;
     if (!runAssessment(&e)) setStatus(e, true);
   });
-  connect(m_cancel, &QPushButton::clicked, this, &ReportPage::cancel);
-  connect(&m_watcher, &QFutureWatcher<AssessOutcome>::progressValueChanged, m_progress, &QProgressBar::setValue);
-  connect(&m_watcher, &QFutureWatcher<AssessOutcome>::progressTextChanged, m_stage, &QLabel::setText);
+  connect(m_panel.cancelButton(), &QPushButton::clicked, this, &ReportPage::cancel);
+  m_panel.follow(m_watcher);
   connect(&m_watcher, &QFutureWatcher<AssessOutcome>::finished, this, &ReportPage::onAssessmentFinished);
   connect(&m_project, &Project::resultsChanged, this, &ReportPage::refresh);
   connect(&m_project, &Project::documentChanged, this, [this] {
@@ -117,14 +108,13 @@ ReportPage::ReportPage(Project& project, QWidget* parent) : QWidget(parent), m_p
   refresh();
 }
 
-ReportPage::~ReportPage() {
-  m_token.cancel();
-  m_watcher.waitForFinished();
-}
+ReportPage::~ReportPage() { m_panel.stopAndWait(m_watcher); }
 
-QString ReportPage::statusText() const { return m_status->text(); }
+bool ReportPage::isRunning() const { return m_panel.running(); }
+QString ReportPage::stageText() const { return m_panel.stage()->text(); }
+QString ReportPage::statusText() const { return m_panel.status()->text(); }
 
-void ReportPage::setStatus(const QString& text, bool error) { showStatus(m_status, text, error); }
+void ReportPage::setStatus(const QString& text, bool error) { m_panel.setStatus(text, error); }
 
 void ReportPage::setSimulate(const QString& mode) {
   const int i = m_simulate->findData(mode);
@@ -132,7 +122,7 @@ void ReportPage::setSimulate(const QString& mode) {
 }
 
 bool ReportPage::runAssessment(QString* error) {
-  if (m_running) return false;
+  if (m_panel.running()) return false;
   if (m_project.kind() != assess::DocumentKind::Condition) {
     if (error) *error = tr("This project is not a loading condition (open one such as examples/conditions/default.json).");
     return false;
@@ -156,53 +146,40 @@ bool ReportPage::runAssessment(QString* error) {
   req.formats.clear();  // nothing written: the page previews and exports
   req.outDir.clear();
   req.toolVersion = std::string("bulkshift-gui ") + BULKSHIFT_VERSION;
-  m_token = assess::CancelToken();
-  m_running = true;
+  const assess::CancelToken token =
+      m_panel.begin(tr("Assessing %1 (simulate %2)...").arg(m_project.displayName(), QString::fromLatin1(assess::toString(req.simulate))));
   m_assess->setEnabled(false);
-  m_cancel->setEnabled(true);
-  m_progress->setValue(0);
-  m_stage->setText(tr("starting"));
-  setStatus(tr("Assessing %1 (simulate %2)...").arg(m_project.displayName(), QString::fromLatin1(assess::toString(req.simulate))));
   emit runningChanged(true);
-  m_watcher.setFuture(startAssessment(std::move(req), m_token));
+  m_watcher.setFuture(startAssessment(std::move(req), token));
   return true;
 }
 
-void ReportPage::cancel() {
-  if (!m_running) return;
-  m_token.cancel();
-  m_stage->setText(tr("cancelling"));
-}
+void ReportPage::cancel() { m_panel.cancel(); }
 
 void ReportPage::onAssessmentFinished() {
-  m_running = false;
-  m_assess->setEnabled(m_project.kind() == assess::DocumentKind::Condition);
-  m_cancel->setEnabled(false);
-  AssessOutcome o;
-  if (m_watcher.future().resultCount() > 0) o = m_watcher.resultAt(m_watcher.future().resultCount() - 1);
+  const AssessOutcome o = RunPanel::lastOutcome(m_watcher);
   if (!o.error.isEmpty()) {
-    setStatus(o.error, true);
-    m_stage->setText(tr("failed"));
+    m_panel.failed(o.error);
   } else if (o.cancelled) {
-    setStatus(tr("Cancelled: no report (as bulkshift assess)."));
-    m_stage->setText(tr("cancelled"));
+    m_panel.cancelled(tr("Cancelled: no report (as bulkshift assess)."));
   } else if (o.hasValue) {
-    m_progress->setValue(1000);
-    m_stage->setText(tr("done"));
     const auto& rep = o.value.report;
-    setStatus(tr("Overall: %1; cargo-shift risk: %2; %3 finding(s).")
-                  .arg(QString::fromLatin1(rules::toString(rep.overall)), QString::fromLatin1(rules::toString(rep.risk)))
-                  .arg(rep.findings.size()));
+    m_panel.done(tr("Overall: %1; cargo-shift risk: %2; %3 finding(s).")
+                     .arg(QString::fromLatin1(rules::toString(rep.overall)), QString::fromLatin1(rules::toString(rep.risk)))
+                     .arg(rep.findings.size()));
     // kept with the project as the report's JSON (read back by rules::reportFromJson)
     m_project.setResult("assessment", nlohmann::json::parse(rules::renderJson(rep)));  // refresh() follows
+  } else {
+    m_panel.failed(tr("The assessment ended without a result."));
   }
+  m_assess->setEnabled(m_project.kind() == assess::DocumentKind::Condition);
   emit runningChanged(false);
   emit runFinished(o.cancelled, o.error);
 }
 
 void ReportPage::refresh() {
   const bool isCondition = m_project.kind() == assess::DocumentKind::Condition;
-  m_assess->setEnabled(isCondition && !m_running);
+  m_assess->setEnabled(isCondition && !m_panel.running());
   m_simulate->setEnabled(isCondition);
   const auto& res = m_project.results();
   m_isAssessment = false;

@@ -11,13 +11,13 @@
 
 #include "bulkshift/assess/assessment.hpp"
 #include "job_runner.hpp"
+#include "run_panel.hpp"
 
 #include "bulkshift/rules/catalogue.hpp"
 #include "bulkshift/rules/report.hpp"
 
 class QComboBox;
 class QLabel;
-class QProgressBar;
 class QPushButton;
 class QTextBrowser;
 class QTextDocument;
@@ -45,7 +45,8 @@ class ReportPage final : public QWidget {
   /// "none", "tilt", "roll" or "all"; "" = the condition's own.
   void setSimulate(const QString& mode);
   void cancel();
-  bool isRunning() const { return m_running; }
+  bool isRunning() const;
+  QString stageText() const;
   /// The report on show is an assessment of the condition (not the results-only report).
   bool isAssessment() const { return m_isAssessment; }
   QString statusText() const;
@@ -59,16 +60,13 @@ class ReportPage final : public QWidget {
   void showReport();
   void setStatus(const QString& text, bool error = false);
   Project& m_project;
+  RunPanel m_panel;  ///< Cancel, progress, stage and status (no warnings box)
   QTextBrowser* m_preview = nullptr;
   QLabel* m_note = nullptr;
-  QLabel* m_status = nullptr;
-  QPushButton *m_assess = nullptr, *m_cancel = nullptr;
+  QPushButton* m_assess = nullptr;
   QComboBox* m_simulate = nullptr;
-  QProgressBar* m_progress = nullptr;
-  QLabel* m_stage = nullptr;
   QFutureWatcher<AssessOutcome> m_watcher;
-  assess::CancelToken m_token;
-  bool m_running = false, m_isAssessment = false;
+  bool m_isAssessment = false;
   rules::Report m_report;
   std::string m_html;
   std::unique_ptr<rules::Catalogue> m_catalogue;

@@ -33,31 +33,22 @@ nlohmann::json rollResultForProject(const assess::RollResult& r, std::size_t max
   return j;
 }
 
-RollPage::RollPage(Project& project, QWidget* parent) : QWidget(parent), m_project(project) {
+RollPage::RollPage(Project& project, QWidget* parent)
+    : QWidget(parent), m_project(project), m_panel(this, tr("Stop the run (Esc)"), QStringLiteral("rollWarnings")) {
   auto* outer = new QVBoxLayout(this);
   auto* bar = new QHBoxLayout;
   m_runFrozen = new QPushButton(tr("Run &frozen"), this);
   m_runFrozen->setToolTip(tr("Roll with the cargo frozen: a rigid body of the same mass and centre of mass (Ctrl+Shift+F)"));
   m_runGranular = new QPushButton(tr("Run &granular"), this);
   m_runGranular->setToolTip(tr("Roll with the granular (DEM) cargo moving in the hold: much slower (Ctrl+Shift+G)"));
-  m_cancel = new QPushButton(tr("Cancel"), this);
-  m_cancel->setEnabled(false);
-  m_cancel->setToolTip(tr("Stop the run (Esc)"));
-  m_progress = new QProgressBar(this);
-  m_progress->setRange(0, 1000);
-  m_stage = new QLabel(this);
   bar->addWidget(m_runFrozen);
   bar->addWidget(m_runGranular);
-  bar->addWidget(m_cancel);
-  bar->addWidget(m_progress, 1);
-  bar->addWidget(m_stage);
+  bar->addWidget(m_panel.cancelButton());
+  bar->addWidget(m_panel.progress(), 1);
+  bar->addWidget(m_panel.stage());
   outer->addLayout(bar);
-  m_status = new QLabel(this);
-  m_status->setWordWrap(true);
-  outer->addWidget(m_status);
-  m_warnings = new WarningBox(this);
-  m_warnings->setObjectName(QStringLiteral("rollWarnings"));
-  outer->addWidget(m_warnings);
+  outer->addWidget(m_panel.status());
+  outer->addWidget(m_panel.warnings());
   m_capsize = new QLabel(this);
   m_capsize->setStyleSheet(QStringLiteral("font-weight: bold;"));
   outer->addWidget(m_capsize);
@@ -88,27 +79,25 @@ RollPage::RollPage(Project& project, QWidget* parent) : QWidget(parent), m_proje
     QString e;
     if (!run(assess::CargoMode::Granular, {}, &e)) setStatus(e, true);
   });
-  connect(m_cancel, &QPushButton::clicked, this, &RollPage::cancel);
-  connect(&m_watcher, &QFutureWatcher<RollOutcome>::progressValueChanged, m_progress, &QProgressBar::setValue);
-  connect(&m_watcher, &QFutureWatcher<RollOutcome>::progressTextChanged, m_stage, &QLabel::setText);
+  connect(m_panel.cancelButton(), &QPushButton::clicked, this, &RollPage::cancel);
+  m_panel.follow(m_watcher);
   connect(&m_watcher, &QFutureWatcher<RollOutcome>::finished, this, &RollPage::onFinished);
   connect(&m_project, &Project::documentChanged, this, &RollPage::loadFromProject);
   connect(&m_project, &Project::resultsChanged, this, &RollPage::showResults);
   loadFromProject();
 }
 
-RollPage::~RollPage() {
-  m_token.cancel();
-  m_watcher.waitForFinished();
-}
+RollPage::~RollPage() { m_panel.stopAndWait(m_watcher); }
 
-QString RollPage::statusText() const { return m_status->text(); }
-QStringList RollPage::warningsShown() const { return m_warnings->warnings(); }
+bool RollPage::isRunning() const { return m_panel.running(); }
+QString RollPage::stageText() const { return m_panel.stage()->text(); }
+QString RollPage::statusText() const { return m_panel.status()->text(); }
+QStringList RollPage::warningsShown() const { return m_panel.warnings()->warnings(); }
 
-void RollPage::setStatus(const QString& text, bool error) { showStatus(m_status, text, error); }
+void RollPage::setStatus(const QString& text, bool error) { m_panel.setStatus(text, error); }
 
 bool RollPage::run(assess::CargoMode mode, const QStringList& edits, QString* error) {
-  if (m_running) return false;
+  if (m_panel.running()) return false;
   if (m_project.kind() != assess::DocumentKind::Roll) {
     if (error) *error = tr("This project is not a roll case (open one such as examples/paper-barge/roll.json).");
     return false;
@@ -140,27 +129,20 @@ bool RollPage::run(assess::CargoMode mode, const QStringList& edits, QString* er
   m_plotClock.invalidate();
   m_hull->setParticles(nullptr);
   m_mode = mode;
-  m_token = assess::CancelToken();
-  m_running = true;
+  const assess::CancelToken token =
+      m_panel.begin(mode == assess::CargoMode::Frozen ? tr("Running with the frozen cargo...")
+                                                      : tr("Running with the granular cargo (pour, settle, then roll)..."));
   updateButtons();
-  m_progress->setValue(0);
-  m_warnings->clearWarnings();
-  setStatus(mode == assess::CargoMode::Frozen ? tr("Running with the frozen cargo...")
-                                              : tr("Running with the granular cargo (pour, settle, then roll)..."));
   m_hull->setMessage(QString());
   emit runningChanged(true);
-  m_watcher.setFuture(startRoll(std::move(req), m_token, m_warnings->liveSink(&m_running)));
+  m_watcher.setFuture(startRoll(std::move(req), token, m_panel.warnings()->liveSink(m_panel.runningFlag())));
   return true;
 }
 
-void RollPage::cancel() {
-  if (!m_running) return;
-  m_token.cancel();
-  m_stage->setText(tr("cancelling"));
-}
+void RollPage::cancel() { m_panel.cancel(); }
 
 void RollPage::onLiveSample(double t, double phi, core::Vec2 com) {
-  if (!m_running) return;
+  if (!m_panel.running()) return;
   ++m_liveSamples;
   m_liveT.push_back(t);
   m_livePhi.push_back(phi * core::kRadToDeg);
@@ -173,7 +155,7 @@ void RollPage::onLiveSample(double t, double phi, core::Vec2 com) {
 }
 
 void RollPage::onLiveFrame(const std::shared_ptr<const assess::RollFrame>& f) {
-  if (!m_running || !f) return;
+  if (!m_panel.running() || !f) return;
   ++m_liveFrames;
   m_hull->setParticles(f->x.empty() ? nullptr : f);
   m_hull->setHeel(f->phi, m_liveCom);
@@ -197,38 +179,35 @@ void RollPage::showLiveHistory() {
 }
 
 void RollPage::onFinished() {
-  m_running = false;
   if (!m_liveT.empty()) showLiveHistory();  // the last samples (superseded by the result, if any)
-  updateButtons();
-  RollOutcome o;
-  if (m_watcher.future().resultCount() > 0) o = m_watcher.resultAt(m_watcher.future().resultCount() - 1);
+  const RollOutcome o = RunPanel::lastOutcome(m_watcher);
   // the run's warnings: the sink's, then the result's (as bulkshift roll prints them), each once
-  m_warnings->addWarnings(o.warnings);
-  if (o.hasValue) m_warnings->addWarnings(toQStringList(o.value.warnings));
-  const QString suffix = m_warnings->statusSuffix() + QStringLiteral(".");
+  m_panel.warnings()->addWarnings(o.warnings);
+  if (o.hasValue) m_panel.warnings()->addWarnings(toQStringList(o.value.warnings));
   if (!o.error.isEmpty()) {
-    setStatus(o.error, true);
+    m_panel.failed(o.error);
   } else if (o.cancelled) {
-    setStatus(tr("Cancelled; nothing kept for this run (the roll service keeps no partial result)") + suffix);
+    m_panel.cancelled(tr("Cancelled; nothing kept for this run (the roll service keeps no partial result)") + m_panel.statusEnd());
   } else if (o.hasValue) {
-    m_progress->setValue(1000);
     m_project.setResult(m_mode == assess::CargoMode::Frozen ? "roll_frozen" : "roll_granular", rollResultForProject(o.value));
-    setStatus(tr("Done in %1 s").arg(o.value.wallSeconds, 0, 'f', 1) + suffix);
+    m_panel.done(tr("Done in %1 s").arg(o.value.wallSeconds, 0, 'f', 1) + m_panel.statusEnd());
+  } else {
+    m_panel.failed(tr("The run ended without a result."));
   }
+  updateButtons();
   emit runningChanged(false);
   emit runFinished(o.cancelled, o.error);
 }
 
 void RollPage::updateButtons() {
-  const bool can = m_project.kind() == assess::DocumentKind::Roll && !m_running;
+  const bool can = m_project.kind() == assess::DocumentKind::Roll && !m_panel.running();
   m_runFrozen->setEnabled(can);
   m_runGranular->setEnabled(can);
-  m_cancel->setEnabled(m_running);
 }
 
 void RollPage::loadFromProject() {
   const bool isRoll = m_project.kind() == assess::DocumentKind::Roll;
-  if (!m_running) m_warnings->clearWarnings();
+  if (!m_panel.running()) m_panel.warnings()->clearWarnings();
   updateButtons();
   if (!isRoll) {
     m_hull->setVessel(std::nullopt, 0, 0);
@@ -238,7 +217,7 @@ void RollPage::loadFromProject() {
     try {
       const auto req = assess::parseRollCase(m_project.document(), m_project.inputFile().toStdString(), m_project.baseDir().toStdString());
       m_hull->setVessel(req.vessel, req.hold, req.packing.fillHeight);
-      if (!m_running) m_hull->setParticles(nullptr);
+      if (!m_panel.running()) m_hull->setParticles(nullptr);
       m_hull->setHeel(0.0);
       setStatus(tr("Ready. During a run the hull, the hold with its cargo and the roll history are shown live."));
     } catch (const core::InputError& e) {

@@ -12,9 +12,9 @@
 
 #include "bulkshift/assess/roll.hpp"
 #include "job_runner.hpp"
+#include "run_panel.hpp"
 
 class QLabel;
-class QProgressBar;
 class QPushButton;
 class QTableWidget;
 
@@ -23,7 +23,6 @@ namespace bulkshift::gui {
 class Project;
 class HullView;
 class SvgView;
-class WarningBox;
 
 class RollPage final : public QWidget {
   Q_OBJECT
@@ -32,7 +31,8 @@ class RollPage final : public QWidget {
   ~RollPage() override;
   bool run(assess::CargoMode mode, const QStringList& edits = {}, QString* error = nullptr);
   void cancel();
-  bool isRunning() const { return m_running; }
+  bool isRunning() const;
+  QString stageText() const;
   QString statusText() const;
   /// The warnings of the last run on show beneath the status line, as the service gave them
   /// ("path: message"; those of the ProgressSink and of RollResult::warnings, each once, in order).
@@ -57,17 +57,14 @@ class RollPage final : public QWidget {
   void showLiveHistory();
   void setStatus(const QString& text, bool error = false);
   Project& m_project;
-  QPushButton *m_runFrozen = nullptr, *m_runGranular = nullptr, *m_cancel = nullptr;
-  QProgressBar* m_progress = nullptr;
-  QLabel *m_stage = nullptr, *m_status = nullptr, *m_capsize = nullptr;
-  WarningBox* m_warnings = nullptr;
+  RunPanel m_panel;  ///< Cancel, progress, stage, status and warnings
+  QPushButton *m_runFrozen = nullptr, *m_runGranular = nullptr;
+  QLabel* m_capsize = nullptr;
   HullView* m_hull = nullptr;
   SvgView* m_history = nullptr;
   QTableWidget* m_metrics = nullptr;
   QFutureWatcher<RollOutcome> m_watcher;
-  assess::CancelToken m_token;
   assess::CargoMode m_mode = assess::CargoMode::Frozen;
-  bool m_running = false;
   std::vector<double> m_liveT, m_livePhi;  ///< s, deg: the running case's history so far
   std::optional<core::Vec2> m_liveCom;
   QElapsedTimer m_plotClock;

@@ -38,7 +38,11 @@ QString num(const nlohmann::json& j, const char* key, int prec = 3) {
 }
 }  // namespace
 
-SweepPage::SweepPage(Project& project, QWidget* parent) : QWidget(parent), m_project(project) {
+SweepPage::SweepPage(Project& project, QWidget* parent)
+    : QWidget(parent),
+      m_project(project),
+      m_panel(this, tr("Stop the sweep (Esc); finished cases stay in the folder and a rerun resumes them"),
+              QStringLiteral("sweepWarnings"), 200) {
   auto* outer = new QVBoxLayout(this);
   auto* form = new QFormLayout;
   m_omegas = new QLineEdit(QStringLiteral("3.6:5.2:0.4"), this);
@@ -80,26 +84,14 @@ SweepPage::SweepPage(Project& project, QWidget* parent) : QWidget(parent), m_pro
   m_tabulate = new QPushButton(tr("&Table so far"), this);
   m_tabulate->setToolTip(tr("The table and plots of the cases already finished in the folder, running nothing "
                             "(bulkshift sweep --tabulate); the others show as pending"));
-  m_cancel = new QPushButton(tr("Cancel"), this);
-  m_cancel->setEnabled(false);
-  m_cancel->setToolTip(tr("Stop the sweep (Esc); finished cases stay in the folder and a rerun resumes them"));
-  m_progress = new QProgressBar(this);
-  m_progress->setRange(0, 1000);
-  m_stage = new QLabel(this);
-  m_stage->setMinimumWidth(200);
   bar->addWidget(m_run);
   bar->addWidget(m_tabulate);
-  bar->addWidget(m_cancel);
-  bar->addWidget(m_progress, 1);
-  bar->addWidget(m_stage);
+  bar->addWidget(m_panel.cancelButton());
+  bar->addWidget(m_panel.progress(), 1);
+  bar->addWidget(m_panel.stage());
   outer->addLayout(bar);
-  m_status = new QLabel(this);
-  m_status->setWordWrap(true);
-  m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  outer->addWidget(m_status);
-  m_warnings = new WarningBox(this);
-  m_warnings->setObjectName(QStringLiteral("sweepWarnings"));
-  outer->addWidget(m_warnings);
+  outer->addWidget(m_panel.status());
+  outer->addWidget(m_panel.warnings());
   auto* split = new QSplitter(Qt::Vertical, this);
   split->setObjectName(QStringLiteral("sweepSplitter"));
   auto* plots = new QSplitter(Qt::Horizontal, split);
@@ -126,26 +118,24 @@ SweepPage::SweepPage(Project& project, QWidget* parent) : QWidget(parent), m_pro
     QString e;
     if (!tabulate(&e)) setStatus(e, true);
   });
-  connect(m_cancel, &QPushButton::clicked, this, &SweepPage::cancel);
-  connect(&m_watcher, &QFutureWatcher<SweepOutcome>::progressValueChanged, m_progress, &QProgressBar::setValue);
-  connect(&m_watcher, &QFutureWatcher<SweepOutcome>::progressTextChanged, m_stage, &QLabel::setText);
+  connect(m_panel.cancelButton(), &QPushButton::clicked, this, &SweepPage::cancel);
+  m_panel.follow(m_watcher);
   connect(&m_watcher, &QFutureWatcher<SweepOutcome>::finished, this, &SweepPage::onFinished);
   connect(&m_project, &Project::documentChanged, this, &SweepPage::loadFromProject);
   loadFromProject();
 }
 
-SweepPage::~SweepPage() {
-  m_token.cancel();
-  m_watcher.waitForFinished();
-}
+SweepPage::~SweepPage() { m_panel.stopAndWait(m_watcher); }
 
-QString SweepPage::statusText() const { return m_status->text(); }
-QStringList SweepPage::warningsShown() const { return m_warnings->warnings(); }
+bool SweepPage::isRunning() const { return m_panel.running(); }
+QString SweepPage::stageText() const { return m_panel.stage()->text(); }
+QString SweepPage::statusText() const { return m_panel.status()->text(); }
+QStringList SweepPage::warningsShown() const { return m_panel.warnings()->warnings(); }
 int SweepPage::rowCount() const { return m_table->rowCount(); }
 bool SweepPage::hasResponsePlot() const { return !m_response->isEmpty() || !m_responseGranular->isEmpty(); }
 bool SweepPage::hasCriticalPlot() const { return !m_criticalPlot->isEmpty(); }
 
-void SweepPage::setStatus(const QString& text, bool error) { showStatus(m_status, text, error); }
+void SweepPage::setStatus(const QString& text, bool error) { m_panel.setStatus(text, error); }
 
 void SweepPage::setGrid(const QString& omegas, const QString& amplitudes, bool frozen, bool granular, double duration,
                         bool critical) {
@@ -162,7 +152,7 @@ bool SweepPage::run(QString* error) { return start(false, error); }
 bool SweepPage::tabulate(QString* error) { return start(true, error); }
 
 bool SweepPage::start(bool tabulateOnly, QString* error) {
-  if (m_running) return false;
+  if (m_panel.running()) return false;
   if (m_project.kind() != assess::DocumentKind::Roll) {
     if (error) *error = tr("This project is not a roll case (open one such as examples/paper-barge/roll.json).");
     return false;
@@ -198,72 +188,55 @@ bool SweepPage::start(bool tabulateOnly, QString* error) {
   req.outDir = dir.toStdString();
   req.tabulateOnly = tabulateOnly;
   m_runDir = dir;
-  m_token = assess::CancelToken();
-  m_running = true;
   m_tabulating = tabulateOnly;
+  const assess::CancelToken token =
+      m_panel.begin((tabulateOnly ? tr("Tabulating the finished cases of %1 case(s) in %2 ...") : tr("Running %1 case(s) in %2 ..."))
+                        .arg(req.omegas.size() * req.amplitudes.size() * req.cargoes.size())
+                        .arg(QDir::toNativeSeparators(dir)));
   updateButtons();
-  m_progress->setValue(0);
-  m_stage->setText(tr("starting"));
-  m_warnings->clearWarnings();
-  setStatus((tabulateOnly ? tr("Tabulating the finished cases of %1 case(s) in %2 ...") : tr("Running %1 case(s) in %2 ..."))
-                .arg(req.omegas.size() * req.amplitudes.size() * req.cargoes.size())
-                .arg(QDir::toNativeSeparators(dir)));
   emit runningChanged(true);
-  m_watcher.setFuture(startSweep(std::move(req), m_token, m_warnings->liveSink(&m_running)));
+  m_watcher.setFuture(startSweep(std::move(req), token, m_panel.warnings()->liveSink(m_panel.runningFlag())));
   return true;
 }
 
-void SweepPage::cancel() {
-  if (!m_running) return;
-  m_token.cancel();
-  m_stage->setText(tr("cancelling"));
-}
+void SweepPage::cancel() { m_panel.cancel(); }
 
 void SweepPage::onFinished() {
-  m_running = false;
-  updateButtons();
-  SweepOutcome o;
-  if (m_watcher.future().resultCount() > 0) o = m_watcher.resultAt(m_watcher.future().resultCount() - 1);
+  const SweepOutcome o = RunPanel::lastOutcome(m_watcher);
   // the sweep's warnings: the sink's, then those kept in each case's result.json (a resumed
   // case's were said by the run that made it), each once
-  m_warnings->addWarnings(o.warnings);
+  WarningBox* warnings = m_panel.warnings();
+  warnings->addWarnings(o.warnings);
   if (o.hasValue)
     for (const auto& row : o.value.rows)
       if (row.result.is_object() && row.result.contains("warnings") && row.result["warnings"].is_array())
         for (const auto& w : row.result["warnings"])
-          if (w.is_string()) m_warnings->addWarnings({QString::fromStdString(w.get<std::string>())});
-  const QString suffix = m_warnings->statusSuffix() + QStringLiteral(".");
+          if (w.is_string()) warnings->addWarnings({QString::fromStdString(w.get<std::string>())});
+  const QString folder = QDir::toNativeSeparators(m_runDir);
   if (!o.error.isEmpty()) {
-    setStatus(o.error, true);
-    m_stage->setText(tr("failed"));
+    m_panel.failed(o.error);
   } else if (o.cancelled) {
-    setStatus(tr("Cancelled: the finished cases are kept in %1/cases; run again to resume").arg(QDir::toNativeSeparators(m_runDir)) +
-              suffix);
-    m_stage->setText(tr("cancelled"));
+    m_panel.cancelled(tr("Cancelled: the finished cases are kept in %1/cases; run again to resume").arg(folder) + m_panel.statusEnd());
   } else if (o.hasValue && m_tabulating) {
     // A table of part of the sweep is shown, not kept in the project as its result.
-    m_progress->setValue(1000);
     showSweep(o.value.toJson(), m_runDir);
-    setStatus(tr("Table so far: %1 case(s), %2 finished, %3 pending (none run) in %4")
-                  .arg(o.value.rows.size())
-                  .arg(o.value.resumed)
-                  .arg(o.value.pending())
-                  .arg(QDir::toNativeSeparators(m_runDir)) +
-              suffix);
-    m_stage->setText(tr("tabulated"));
+    m_panel.done(tr("Table so far: %1 case(s), %2 finished, %3 pending (none run) in %4")
+                         .arg(o.value.rows.size())
+                         .arg(o.value.resumed)
+                         .arg(o.value.pending())
+                         .arg(folder) +
+                     m_panel.statusEnd(),
+                 tr("tabulated"));
   } else if (o.hasValue) {
-    m_progress->setValue(1000);
     const nlohmann::json table = o.value.toJson();
     m_project.setResult("sweep", {{"out_dir", m_runDir.toStdString()}, {"table", table}});
     showSweep(table, m_runDir);
-    setStatus(tr("Done: %1 case(s), %2 run, %3 resumed from %4")
-                  .arg(o.value.rows.size())
-                  .arg(o.value.ran)
-                  .arg(o.value.resumed)
-                  .arg(QDir::toNativeSeparators(m_runDir)) +
-              suffix);
-    m_stage->setText(tr("done"));
+    m_panel.done(tr("Done: %1 case(s), %2 run, %3 resumed from %4").arg(o.value.rows.size()).arg(o.value.ran).arg(o.value.resumed).arg(folder) +
+                 m_panel.statusEnd());
+  } else {
+    m_panel.failed(tr("The sweep ended without a result."));
   }
+  updateButtons();
   emit runningChanged(false);
   emit runFinished(o.cancelled, o.error);
 }
@@ -306,15 +279,14 @@ void SweepPage::showSweep(const nlohmann::json& sweep, const QString& dir) {
 }
 
 void SweepPage::updateButtons() {
-  const bool can = m_project.kind() == assess::DocumentKind::Roll && !m_running;
+  const bool can = m_project.kind() == assess::DocumentKind::Roll && !m_panel.running();
   m_run->setEnabled(can);
   m_tabulate->setEnabled(can);
-  m_cancel->setEnabled(m_running);
 }
 
 void SweepPage::loadFromProject() {
-  if (m_running) return;
-  m_warnings->clearWarnings();
+  if (m_panel.running()) return;
+  m_panel.warnings()->clearWarnings();
   const bool isRoll = m_project.kind() == assess::DocumentKind::Roll;
   updateButtons();
   if (m_outDir->text().isEmpty() || !isRoll) {

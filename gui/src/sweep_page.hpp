@@ -9,12 +9,11 @@
 
 #include "bulkshift/assess/roll.hpp"
 #include "job_runner.hpp"
+#include "run_panel.hpp"
 
 class QCheckBox;
 class QDoubleSpinBox;
-class QLabel;
 class QLineEdit;
-class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
@@ -23,7 +22,6 @@ namespace bulkshift::gui {
 
 class Project;
 class SvgView;
-class WarningBox;
 
 class SweepPage final : public QWidget {
   Q_OBJECT
@@ -36,7 +34,8 @@ class SweepPage final : public QWidget {
   /// (`bulkshift sweep --tabulate`): the others are "pending" rows.
   bool tabulate(QString* error = nullptr);
   void cancel();
-  bool isRunning() const { return m_running; }
+  bool isRunning() const;
+  QString stageText() const;
   /// Fields, for tests and the screenshot tour: "LO:HI:STEP" or "V,V,...".
   void setGrid(const QString& omegas, const QString& amplitudes, bool frozen, bool granular, double duration,
                bool critical = false);
@@ -63,20 +62,16 @@ class SweepPage final : public QWidget {
   void showSweep(const nlohmann::json& sweep, const QString& dir);
   void setStatus(const QString& text, bool error = false);
   Project& m_project;
+  RunPanel m_panel;  ///< Cancel, progress, stage, status and warnings
   QLineEdit *m_omegas = nullptr, *m_amplitudes = nullptr, *m_outDir = nullptr;
   QCheckBox *m_frozen = nullptr, *m_granular = nullptr, *m_critical = nullptr;
   QDoubleSpinBox* m_duration = nullptr;
   QSpinBox* m_jobs = nullptr;
-  QPushButton *m_run = nullptr, *m_tabulate = nullptr, *m_cancel = nullptr;
-  QProgressBar* m_progress = nullptr;
-  QLabel *m_stage = nullptr, *m_status = nullptr;
-  WarningBox* m_warnings = nullptr;
+  QPushButton *m_run = nullptr, *m_tabulate = nullptr;
   SvgView *m_response = nullptr, *m_responseGranular = nullptr, *m_criticalPlot = nullptr;
   QTableWidget* m_table = nullptr;
   QFutureWatcher<SweepOutcome> m_watcher;
-  assess::CancelToken m_token;
   QString m_runDir;
-  bool m_running = false;
   bool m_tabulating = false;  ///< the job running (or last run) is a --tabulate one
 };
 

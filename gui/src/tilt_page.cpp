@@ -28,14 +28,14 @@ QString degText(double rad) { return std::isfinite(rad) ? QString::number(rad * 
 QString estimate(const assess::AngleEstimate& e) { return e.found ? degText(e.angle) : QObject::tr("not found"); }
 }  // namespace
 
-TiltPage::TiltPage(Project& project, QWidget* parent) : QWidget(parent), m_project(project) {
+TiltPage::TiltPage(Project& project, QWidget* parent)
+    : QWidget(parent),
+      m_project(project),
+      m_panel(this, tr("Stop the run (Esc); the seeds that finished are kept"), QStringLiteral("tiltWarnings"), 260) {
   auto* outer = new QVBoxLayout(this);
   auto* bar = new QHBoxLayout;
   m_run = new QPushButton(tr("&Run tilting test"), this);
   m_run->setToolTip(tr("Run the virtual IMSBC tilting-box test of this case (Ctrl+R); the window stays responsive"));
-  m_cancel = new QPushButton(tr("Cancel"), this);
-  m_cancel->setToolTip(tr("Stop the run (Esc); the seeds that finished are kept"));
-  m_cancel->setEnabled(false);
   m_seeds = new QSpinBox(this);
   m_seeds->setRange(0, 1000);
   m_seeds->setSpecialValueText(tr("from case"));
@@ -44,28 +44,17 @@ TiltPage::TiltPage(Project& project, QWidget* parent) : QWidget(parent), m_proje
   m_sets->setPlaceholderText(tr("extra edits for this run, e.g. /tilt/max_angle_deg=20; /material/friction=0.4"));
   m_sets->setToolTip(tr("POINTER=VALUE edits applied to a copy of the case for this run only (the CLI's --set), separated by ';'"));
   bar->addWidget(m_run);
-  bar->addWidget(m_cancel);
+  bar->addWidget(m_panel.cancelButton());
   bar->addWidget(new QLabel(tr("seeds"), this));
   bar->addWidget(m_seeds);
   bar->addWidget(m_sets, 1);
   outer->addLayout(bar);
   auto* pbar = new QHBoxLayout;
-  m_progress = new QProgressBar(this);
-  m_progress->setRange(0, 1000);
-  m_progress->setValue(0);
-  m_progress->setFormat(QStringLiteral("%p%"));
-  m_stage = new QLabel(this);
-  m_stage->setMinimumWidth(260);
-  pbar->addWidget(m_progress, 1);
-  pbar->addWidget(m_stage);
+  pbar->addWidget(m_panel.progress(), 1);
+  pbar->addWidget(m_panel.stage());
   outer->addLayout(pbar);
-  m_status = new QLabel(this);
-  m_status->setWordWrap(true);
-  m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  outer->addWidget(m_status);
-  m_warnings = new WarningBox(this);
-  m_warnings->setObjectName(QStringLiteral("tiltWarnings"));
-  outer->addWidget(m_warnings);
+  outer->addWidget(m_panel.status());
+  outer->addWidget(m_panel.warnings());
 
   auto* split = new QSplitter(Qt::Vertical, this);
   split->setObjectName(QStringLiteral("tiltSplitter"));
@@ -94,8 +83,8 @@ TiltPage::TiltPage(Project& project, QWidget* parent) : QWidget(parent), m_proje
     QString err;
     if (!run(extraSets(), &err)) setStatus(err, true);
   });
-  connect(m_cancel, &QPushButton::clicked, this, &TiltPage::cancel);
-  connect(&m_watcher, &QFutureWatcher<TiltOutcome>::progressValueChanged, m_progress, &QProgressBar::setValue);
+  connect(m_panel.cancelButton(), &QPushButton::clicked, this, &TiltPage::cancel);
+  m_panel.follow(m_watcher, false);  // the stage text goes through onProgressText (the live angle)
   connect(&m_watcher, &QFutureWatcher<TiltOutcome>::progressTextChanged, this, &TiltPage::onProgressText);
   connect(&m_watcher, &QFutureWatcher<TiltOutcome>::resultReadyAt, this, &TiltPage::onResult);
   connect(&m_watcher, &QFutureWatcher<TiltOutcome>::finished, this, &TiltPage::onFinished);
@@ -103,10 +92,7 @@ TiltPage::TiltPage(Project& project, QWidget* parent) : QWidget(parent), m_proje
   loadFromProject();
 }
 
-TiltPage::~TiltPage() {
-  m_token.cancel();
-  m_watcher.waitForFinished();
-}
+TiltPage::~TiltPage() { m_panel.stopAndWait(m_watcher); }
 
 QStringList TiltPage::extraSets() const {
   QStringList out;
@@ -116,23 +102,22 @@ QStringList TiltPage::extraSets() const {
 }
 void TiltPage::setExtraSets(const QStringList& sets) { m_sets->setText(sets.join(QStringLiteral("; "))); }
 
-bool TiltPage::isRunning() const { return m_running; }
-int TiltPage::progressValue() const { return m_progress->value(); }
-QString TiltPage::stageText() const { return m_stage->text(); }
-QString TiltPage::statusText() const { return m_status->text(); }
-QStringList TiltPage::warningsShown() const { return m_warnings->warnings(); }
+bool TiltPage::isRunning() const { return m_panel.running(); }
+int TiltPage::progressValue() const { return m_panel.progress()->value(); }
+QString TiltPage::stageText() const { return m_panel.stage()->text(); }
+QString TiltPage::statusText() const { return m_panel.status()->text(); }
+QStringList TiltPage::warningsShown() const { return m_panel.warnings()->warnings(); }
 
-void TiltPage::setStatus(const QString& text, bool error) { showStatus(m_status, text, error); }
+void TiltPage::setStatus(const QString& text, bool error) { m_panel.setStatus(text, error); }
 
 // Run only for a tilting-box case and not while running; Cancel only while running (the
 // rule of the roll and sweep pages).
 void TiltPage::updateButtons() {
-  m_run->setEnabled(m_project.kind() == assess::DocumentKind::Tilt && !m_running);
-  m_cancel->setEnabled(m_running);
+  m_run->setEnabled(m_project.kind() == assess::DocumentKind::Tilt && !m_panel.running());
 }
 
 bool TiltPage::run(const QStringList& edits, QString* error) {
-  if (m_running) return false;
+  if (m_panel.running()) return false;
   if (m_project.kind() != assess::DocumentKind::Tilt) {
     if (error) *error = tr("This project is not a tilting-box case (open one such as examples/quick-tilt.json).");
     return false;
@@ -161,7 +146,6 @@ bool TiltPage::run(const QStringList& edits, QString* error) {
   m_live.clear();
   m_liveSamples = m_liveFrames = 0;
   m_result.reset();
-  m_token = assess::CancelToken();
   m_liveAngle = 0.0;
   // Live views: every sample of the CoM curve and the particles at up to 30 Hz, from the
   // worker thread(s) to this one (TiltLive).
@@ -173,27 +157,20 @@ bool TiltPage::run(const QStringList& edits, QString* error) {
   m_particles->setAngle(0.0);
   m_particles->setCaption(tr("filling the box..."));
   m_table->setRowCount(0);
-  m_warnings->clearWarnings();
+  const assess::CancelToken token = m_panel.begin(tr("Running %n seed(s)...", nullptr, static_cast<int>(m_seedCount)));
   showLivePlot();
-  m_progress->setValue(0);
-  m_stage->setText(tr("starting"));
-  setStatus(tr("Running %n seed(s)...", nullptr, static_cast<int>(m_seedCount)));
-  m_running = true;
   updateButtons();
   emit runningChanged(true);
   // warnings as they come (the case's are said before the pour), and with every outcome
-  m_watcher.setFuture(startTilt(std::move(req), m_token, m_warnings->liveSink(&m_running)));
+  m_watcher.setFuture(startTilt(std::move(req), token, m_panel.warnings()->liveSink(m_panel.runningFlag())));
   return true;
 }
 
-void TiltPage::cancel() {
-  if (!m_running) return;
-  m_token.cancel();  // the service checks the token at every probe (milliseconds of work apart)
-  m_stage->setText(tr("cancelling"));
-}
+// The service checks the token at every probe (milliseconds of work apart).
+void TiltPage::cancel() { m_panel.cancel(); }
 
 void TiltPage::onProgressText(const QString& text) {
-  m_stage->setText(text);
+  m_panel.stage()->setText(text);
   if (auto a = stageAngle(text)) {
     if (!m_liveAngle || std::fabs(*m_liveAngle - *a) > 1e-12) {
       m_liveAngle = *a;
@@ -203,7 +180,7 @@ void TiltPage::onProgressText(const QString& text) {
 }
 
 void TiltPage::onLiveSample(std::size_t seedIndex, const assess::TiltSample& s) {
-  if (!m_running) return;
+  if (!m_panel.running()) return;
   ++m_liveSamples;
   m_live[seedIndex].push_back(s);
   m_liveAngle = s.angle;
@@ -211,7 +188,7 @@ void TiltPage::onLiveSample(std::size_t seedIndex, const assess::TiltSample& s) 
 }
 
 void TiltPage::onLiveFrame(std::size_t seedIndex, const std::shared_ptr<const assess::TiltSnapshot>& snap) {
-  if (!m_running || !snap) return;
+  if (!m_panel.running() || !snap) return;
   ++m_liveFrames;
   m_particles->setSnapshot(*snap, m_motionSpeed);
   const std::uint64_t seed = seedIndex < m_seedNumbers.size() ? m_seedNumbers[seedIndex] : seedIndex + 1;
@@ -233,9 +210,9 @@ void TiltPage::showLivePlot() {
 
 void TiltPage::onResult(int index) {
   const TiltOutcome o = m_watcher.resultAt(index);
-  m_warnings->addWarnings(o.warnings);
+  m_panel.warnings()->addWarnings(o.warnings);
   if (!o.hasValue) return;
-  m_warnings->addWarnings(toQStringList(o.value.warnings));
+  m_panel.warnings()->addWarnings(toQStringList(o.value.warnings));
   m_result = o.value;
   // finished seeds' live curves give way to their results
   for (auto it = m_live.begin(); it != m_live.end();) it = it->first < o.value.seeds.size() ? m_live.erase(it) : std::next(it);
@@ -243,18 +220,13 @@ void TiltPage::onResult(int index) {
 }
 
 void TiltPage::onFinished() {
-  m_running = false;
   m_live.clear();
-  updateButtons();
-  TiltOutcome last;
-  const auto n = m_watcher.future().resultCount();
-  if (n > 0) last = m_watcher.resultAt(n - 1);
+  const TiltOutcome last = RunPanel::lastOutcome(m_watcher);
   // the run's warnings: the sink's, then the result's (the same ones, mostly), each once
-  m_warnings->addWarnings(last.warnings);
-  if (last.hasValue) m_warnings->addWarnings(toQStringList(last.value.warnings));
+  m_panel.warnings()->addWarnings(last.warnings);
+  if (last.hasValue) m_panel.warnings()->addWarnings(toQStringList(last.value.warnings));
   if (!last.error.isEmpty()) {
-    setStatus(last.error, true);
-    m_stage->setText(tr("failed"));
+    m_panel.failed(last.error);
   } else if (last.hasValue) {
     m_result = last.value;
     m_liveAngle.reset();
@@ -262,18 +234,22 @@ void TiltPage::onFinished() {
     showResult(last.value, false);
     m_project.setResult("tilt", last.value.toJson());
     const auto done = last.value.seeds.size();
-    setStatus((last.cancelled ? tr("Cancelled: %1 of %2 seed(s) finished and kept").arg(done).arg(m_seedCount)
-                              : tr("Done: %1 seed(s)").arg(done)) +
-              m_warnings->statusSuffix() + QStringLiteral("."));
-    m_stage->setText(last.cancelled ? tr("cancelled") : tr("done"));
-    if (!last.cancelled) m_progress->setValue(1000);
+    if (last.cancelled)
+      m_panel.cancelled(tr("Cancelled: %1 of %2 seed(s) finished and kept").arg(done).arg(m_seedCount) + m_panel.statusEnd());
+    else
+      m_panel.done(tr("Done: %1 seed(s)").arg(done) + m_panel.statusEnd());
+  } else if (last.cancelled) {
+    m_panel.cancelled(tr("Cancelled: nothing kept") + m_panel.statusEnd());
+  } else {
+    m_panel.failed(tr("The run ended without a result."));
   }
+  updateButtons();
   emit runningChanged(false);
   emit runFinished(last.cancelled, last.error);
 }
 
 void TiltPage::showResult(const assess::TiltResult& r, bool live) {
-  if (live && m_running) showLivePlot();
+  if (live && m_panel.running()) showLivePlot();
   else m_plot->setSvg(assess::tiltComPlot(r, std::nullopt).render());
   m_table->setRowCount(0);
   auto addRow = [&](const QStringList& cells) {
@@ -291,7 +267,7 @@ void TiltPage::showResult(const assess::TiltResult& r, bool live) {
     return t;
   };
   if (!r.seeds.empty()) addRow({tr("mean"), QString(), stat(r.heapFormation), stat(r.repose), stat(r.surfaceAfterFailure)});
-  if (!live || !m_running) {
+  if (!live || !m_panel.running()) {
     // the latest finished seed's snapshot: bulk sliding if reached, else heap formation
     for (auto it = r.seeds.rbegin(); it != r.seeds.rend(); ++it) {
       const auto& snap = it->reposeSnapshot ? it->reposeSnapshot : it->heapSnapshot;
@@ -305,13 +281,12 @@ void TiltPage::showResult(const assess::TiltResult& r, bool live) {
 }
 
 void TiltPage::loadFromProject() {
-  if (m_running) return;
+  if (m_panel.running()) return;
   m_result.reset();
   m_table->setRowCount(0);
-  m_warnings->clearWarnings();
+  m_panel.warnings()->clearWarnings();
   m_particles->setSnapshot(std::nullopt, m_motionSpeed);
-  m_progress->setValue(0);
-  m_stage->clear();
+  m_panel.clearProgress();
   const bool isTilt = m_project.kind() == assess::DocumentKind::Tilt;
   updateButtons();
   if (!isTilt) {
@@ -339,11 +314,11 @@ void TiltPage::loadFromProject() {
       m_result = assess::tiltResultFromJson(*it);
       showResult(*m_result, false);
       m_particles->setCaption(tr("saved result: particle snapshots are not stored in the project; run again to see them"));
-      m_warnings->addWarnings(toQStringList(m_result->warnings));  // kept in the result
+      m_panel.warnings()->addWarnings(toQStringList(m_result->warnings));  // kept in the result
       setStatus(tr("Result read back from the project: %1 seed(s)%2%3.")
                     .arg(m_result->seeds.size())
                     .arg(m_result->complete ? QString() : tr(", incomplete (cancelled)"))
-                    .arg(m_warnings->statusSuffix()));
+                    .arg(m_panel.warnings()->statusSuffix()));
     } catch (const core::InputError& e) {
       setStatus(QString::fromStdString(e.diagnostics().str()), true);
     }

@@ -12,10 +12,9 @@
 
 #include "bulkshift/assess/tilt.hpp"
 #include "job_runner.hpp"
+#include "run_panel.hpp"
 
-class QLabel;
 class QLineEdit;
-class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
@@ -25,7 +24,6 @@ namespace bulkshift::gui {
 class Project;
 class ParticleView;
 class SvgView;
-class WarningBox;
 
 class TiltPage final : public QWidget {
   Q_OBJECT
@@ -72,17 +70,14 @@ class TiltPage final : public QWidget {
   void updateButtons();
   void setStatus(const QString& text, bool error = false);
   Project& m_project;
-  QPushButton *m_run = nullptr, *m_cancel = nullptr;
+  RunPanel m_panel;  ///< Cancel, progress, stage, status and warnings
+  QPushButton* m_run = nullptr;
   QSpinBox* m_seeds = nullptr;
   QLineEdit* m_sets = nullptr;
-  QProgressBar* m_progress = nullptr;
-  QLabel *m_stage = nullptr, *m_status = nullptr;
-  WarningBox* m_warnings = nullptr;
   ParticleView* m_particles = nullptr;
   SvgView* m_plot = nullptr;
   QTableWidget* m_table = nullptr;
   QFutureWatcher<TiltOutcome> m_watcher;
-  assess::CancelToken m_token;
   std::optional<assess::TiltResult> m_result;
   std::optional<double> m_liveAngle;
   double m_motionSpeed = 0.05;
@@ -91,7 +86,6 @@ class TiltPage final : public QWidget {
   std::vector<std::uint64_t> m_seedNumbers;
   std::map<std::size_t, std::vector<assess::TiltSample>> m_live;  ///< running seeds' curves so far
   int m_liveSamples = 0, m_liveFrames = 0;
-  bool m_running = false;
 };
 
 }  // namespace bulkshift::gui

@@ -2,11 +2,13 @@
 // open an example, edit a field and see its validation, a malformed file changes nothing,
 // a short tilt shows progress and a result while the window keeps repainting, cancel stops
 // a run within 1 s, the results persist with the project, the report exports, a run's
-// warnings are shown (each once) and a clean run shows none.
+// warnings are shown (each once) and a clean run shows none, and every page ends a run the
+// same way (stage, bar, Cancel).
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLineEdit>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -405,6 +407,57 @@ class MainWindowTest final : public QObject {
     QCOMPARE(finished.at(0).at(0).toBool(), true);
     QVERIFY(!page->isRunning());
     QVERIFY(page->statusText().contains(QStringLiteral("Cancelled")));
+    QCOMPARE(page->stageText(), QStringLiteral("cancelled"));
+  }
+
+  // Every page ends a run the same way (gui/src/run_panel.hpp): the stage says done, cancelled
+  // or failed, the bar is full when done, Cancel is off again. The roll page used to leave its
+  // stage at the last progress text ("cancelling" after a cancel).
+  void everyPageEndsItsRunTheSameWay() {
+    QString error;
+    QVERIFY2(w->openFile(example("paper-barge/roll.json"), &error), qPrintable(error));
+    RollPage* roll = w->rollPage();
+    const auto cancelButton = [](QWidget* page) {
+      for (auto* b : page->findChildren<QPushButton*>())
+        if (b->text() == QStringLiteral("Cancel")) return b;
+      return static_cast<QPushButton*>(nullptr);
+    };
+    QVERIFY(cancelButton(roll));
+    QSignalSpy rollFinished(roll, &RollPage::runFinished);
+    QVERIFY2(roll->run(bulkshift::assess::CargoMode::Frozen, {QStringLiteral("/roll/duration_s=1")}, &error), qPrintable(error));
+    QCOMPARE(roll->stageText(), QStringLiteral("starting"));
+    QVERIFY(cancelButton(roll)->isEnabled());
+    QVERIFY(rollFinished.wait(120000));
+    QCOMPARE(roll->stageText(), QStringLiteral("done"));
+    QCOMPARE(roll->findChild<QProgressBar*>()->value(), 1000);
+    QVERIFY(!cancelButton(roll)->isEnabled());
+    // granular, far longer than the test (coarse grains): cancelled during the run
+    QVERIFY2(roll->run(bulkshift::assess::CargoMode::Granular,
+                       {QStringLiteral("/roll/duration_s=600"), QStringLiteral("/particles/size/d_min_m=0.011"),
+                        QStringLiteral("/particles/size/d_max_m=0.013")},
+                       &error),
+             qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(roll->findChild<QProgressBar*>()->value() > 0, 60000);
+    roll->cancel();
+    QCOMPARE(roll->stageText(), QStringLiteral("cancelling"));
+    QVERIFY(rollFinished.wait(30000));
+    QCOMPARE(rollFinished.at(1).at(0).toBool(), true);
+    QVERIFY(!roll->isRunning());
+    QCOMPARE(roll->stageText(), QStringLiteral("cancelled"));
+    QVERIFY2(roll->statusText().startsWith(QStringLiteral("Cancelled")), qPrintable(roll->statusText()));
+    QVERIFY(!cancelButton(roll)->isEnabled());
+    // a sweep that fails (no cases folder to tabulate): the error, and the stage says so
+    SweepPage* sweep = w->sweepPage();
+    QTemporaryDir dir;
+    sweep->setGrid(QStringLiteral("4.0"), QStringLiteral("0.01"), true, false, 5.0);
+    sweep->setOutDir(dir.filePath(QStringLiteral("nowhere")));
+    QSignalSpy sweepFinished(sweep, &SweepPage::runFinished);
+    QVERIFY2(sweep->tabulate(&error), qPrintable(error));
+    QVERIFY(sweepFinished.wait(60000));
+    QVERIFY(!sweepFinished.at(0).at(1).toString().isEmpty());
+    QCOMPARE(sweep->stageText(), QStringLiteral("failed"));
+    QCOMPARE(sweep->statusText(), sweepFinished.at(0).at(1).toString());
+    QVERIFY(!cancelButton(sweep)->isEnabled());
   }
 
  private:
