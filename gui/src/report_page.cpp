@@ -62,8 +62,7 @@ QStringList rulesetEditions() {
   return out;
 }
 
-ReportPage::ReportPage(Project& project, QWidget* parent)
-    : QWidget(parent), m_project(project), m_panel(this, tr("Stop the assessment (Esc)")) {
+ReportPage::ReportPage(Project& project, QWidget* parent) : QWidget(parent), m_project(project) {
   auto* outer = new QVBoxLayout(this);
   auto* bar = new QHBoxLayout;
   m_assess = new QPushButton(tr("&Assess condition"), this);
@@ -73,6 +72,7 @@ ReportPage::ReportPage(Project& project, QWidget* parent)
   for (const char* m : {"none", "tilt", "roll", "all"}) m_simulate->addItem(tr("simulate: %1").arg(QLatin1String(m)), QString::fromLatin1(m));
   m_simulate->setToolTip(tr("Which simulations the assessment runs (bulkshift assess --simulate): none, the virtual "
                             "tilting test, the coupled roll, or both; by default the condition's /simulations/mode"));
+  m_panel.create(this, tr("Stop the assessment (Esc)"));
   auto* refreshButton = new QPushButton(tr("Refresh"), this);
   refreshButton->setToolTip(tr("Rebuild the report from the project (the last assessment, or the results)"));
   bar->addWidget(m_assess);

@@ -33,14 +33,14 @@ nlohmann::json rollResultForProject(const assess::RollResult& r, std::size_t max
   return j;
 }
 
-RollPage::RollPage(Project& project, QWidget* parent)
-    : QWidget(parent), m_project(project), m_panel(this, tr("Stop the run (Esc)"), QStringLiteral("rollWarnings")) {
+RollPage::RollPage(Project& project, QWidget* parent) : QWidget(parent), m_project(project) {
   auto* outer = new QVBoxLayout(this);
   auto* bar = new QHBoxLayout;
   m_runFrozen = new QPushButton(tr("Run &frozen"), this);
   m_runFrozen->setToolTip(tr("Roll with the cargo frozen: a rigid body of the same mass and centre of mass (Ctrl+Shift+F)"));
   m_runGranular = new QPushButton(tr("Run &granular"), this);
   m_runGranular->setToolTip(tr("Roll with the granular (DEM) cargo moving in the hold: much slower (Ctrl+Shift+G)"));
+  m_panel.create(this, tr("Stop the run (Esc)"), QStringLiteral("rollWarnings"));
   bar->addWidget(m_runFrozen);
   bar->addWidget(m_runGranular);
   bar->addWidget(m_panel.cancelButton());

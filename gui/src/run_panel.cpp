@@ -7,7 +7,7 @@
 
 namespace bulkshift::gui {
 
-RunPanel::RunPanel(QWidget* page, const QString& cancelTip, const QString& warningsName, int stageWidth) {
+void RunPanel::create(QWidget* page, const QString& cancelTip, const QString& warningsName, int stageWidth) {
   m_cancel = new QPushButton(QObject::tr("Cancel"), page);
   m_cancel->setEnabled(false);
   m_cancel->setToolTip(cancelTip);

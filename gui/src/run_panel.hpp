@@ -6,8 +6,9 @@
 //   cancel    the token set, the stage "cancelling" (the service stops at its next check);
 //   the end   one of three, the stage saying which: failed (the error, in red), cancelled,
 //             or done (the bar full).
-// The page places the widgets in its own layout and keeps its QFutureWatcher; follow() binds
-// the watcher's progress to the bar and the stage.
+// The page creates the widgets where its own ones would be (create(): the keyboard's tab order
+// is the order of creation), places them in its layout and keeps its QFutureWatcher; follow()
+// binds the watcher's progress to the bar and the stage.
 #include <QFutureWatcher>
 #include <QLabel>
 #include <QObject>
@@ -25,12 +26,14 @@ class WarningBox;
 
 class RunPanel {
  public:
-  /// The widgets, children of `page`: Cancel (tool tip `cancelTip`), the bar (0..1000), the
-  /// stage label (at least `stageWidth` pixels wide), the status line and, when
-  /// `warningsName` is not empty, the warnings box (that object name).
-  RunPanel(QWidget* page, const QString& cancelTip, const QString& warningsName = {}, int stageWidth = 0);
+  RunPanel() = default;
   RunPanel(const RunPanel&) = delete;
   RunPanel& operator=(const RunPanel&) = delete;
+  /// Creates the widgets, children of `page`, in this order: Cancel (tool tip `cancelTip`),
+  /// the bar (0..1000), the stage label (at least `stageWidth` pixels wide), the status line
+  /// and, when `warningsName` is not empty, the warnings box (that object name). Once, before
+  /// any other call.
+  void create(QWidget* page, const QString& cancelTip, const QString& warningsName = {}, int stageWidth = 0);
 
   QPushButton* cancelButton() const { return m_cancel; }
   QProgressBar* progress() const { return m_progress; }

@@ -38,11 +38,7 @@ QString num(const nlohmann::json& j, const char* key, int prec = 3) {
 }
 }  // namespace
 
-SweepPage::SweepPage(Project& project, QWidget* parent)
-    : QWidget(parent),
-      m_project(project),
-      m_panel(this, tr("Stop the sweep (Esc); finished cases stay in the folder and a rerun resumes them"),
-              QStringLiteral("sweepWarnings"), 200) {
+SweepPage::SweepPage(Project& project, QWidget* parent) : QWidget(parent), m_project(project) {
   auto* outer = new QVBoxLayout(this);
   auto* form = new QFormLayout;
   m_omegas = new QLineEdit(QStringLiteral("3.6:5.2:0.4"), this);
@@ -84,6 +80,8 @@ SweepPage::SweepPage(Project& project, QWidget* parent)
   m_tabulate = new QPushButton(tr("&Table so far"), this);
   m_tabulate->setToolTip(tr("The table and plots of the cases already finished in the folder, running nothing "
                             "(bulkshift sweep --tabulate); the others show as pending"));
+  m_panel.create(this, tr("Stop the sweep (Esc); finished cases stay in the folder and a rerun resumes them"),
+                 QStringLiteral("sweepWarnings"), 200);
   bar->addWidget(m_run);
   bar->addWidget(m_tabulate);
   bar->addWidget(m_panel.cancelButton());

@@ -28,14 +28,12 @@ QString degText(double rad) { return std::isfinite(rad) ? QString::number(rad * 
 QString estimate(const assess::AngleEstimate& e) { return e.found ? degText(e.angle) : QObject::tr("not found"); }
 }  // namespace
 
-TiltPage::TiltPage(Project& project, QWidget* parent)
-    : QWidget(parent),
-      m_project(project),
-      m_panel(this, tr("Stop the run (Esc); the seeds that finished are kept"), QStringLiteral("tiltWarnings"), 260) {
+TiltPage::TiltPage(Project& project, QWidget* parent) : QWidget(parent), m_project(project) {
   auto* outer = new QVBoxLayout(this);
   auto* bar = new QHBoxLayout;
   m_run = new QPushButton(tr("&Run tilting test"), this);
   m_run->setToolTip(tr("Run the virtual IMSBC tilting-box test of this case (Ctrl+R); the window stays responsive"));
+  m_panel.create(this, tr("Stop the run (Esc); the seeds that finished are kept"), QStringLiteral("tiltWarnings"), 260);
   m_seeds = new QSpinBox(this);
   m_seeds->setRange(0, 1000);
   m_seeds->setSpecialValueText(tr("from case"));
@@ -55,6 +53,7 @@ TiltPage::TiltPage(Project& project, QWidget* parent)
   outer->addLayout(pbar);
   outer->addWidget(m_panel.status());
   outer->addWidget(m_panel.warnings());
+  QWidget::setTabOrder(m_sets, m_panel.warnings());  // after the fields of the bar, as it stands
 
   auto* split = new QSplitter(Qt::Vertical, this);
   split->setObjectName(QStringLiteral("tiltSplitter"));

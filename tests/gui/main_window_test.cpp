@@ -9,6 +9,7 @@
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -458,6 +459,26 @@ class MainWindowTest final : public QObject {
     QCOMPARE(sweep->stageText(), QStringLiteral("failed"));
     QCOMPARE(sweep->statusText(), sweepFinished.at(0).at(1).toString());
     QVERIFY(!cancelButton(sweep)->isEnabled());
+  }
+
+  // The shared run controls sit in each page's keyboard (Tab) order where the page's own
+  // controls put them: Cancel right after the Run buttons, the warnings after the fields.
+  void runControlsKeepTheKeyboardOrder() {
+    const auto order = [](QWidget* page) {
+      QStringList out;
+      for (QWidget* x = page->nextInFocusChain(); x && x != page; x = x->nextInFocusChain()) {
+        if (!page->isAncestorOf(x)) continue;  // the chain runs through the whole window
+        if (auto* b = qobject_cast<QPushButton*>(x)) out << b->text();
+        else if (qobject_cast<QSpinBox*>(x)) out << QStringLiteral("spin");
+        else if (qobject_cast<QLineEdit*>(x) && x->parentWidget() == page) out << QStringLiteral("line");
+        else if (qobject_cast<WarningBox*>(x)) out << QStringLiteral("warnings");
+      }
+      return out.join(QLatin1Char(' '));
+    };
+    QCOMPARE(order(w->tiltPage()), QStringLiteral("&Run tilting test Cancel spin line warnings"));
+    QCOMPARE(order(w->rollPage()), QStringLiteral("Run &frozen Run &granular Cancel warnings"));
+    QVERIFY2(order(w->sweepPage()).endsWith(QStringLiteral("spin line Run &sweep &Table so far Cancel warnings")),
+             qPrintable(order(w->sweepPage())));
   }
 
  private:
