@@ -45,7 +45,6 @@ class RunPanel {
   bool running() const { return m_running; }
   /// For WarningBox::liveSink: warnings that arrive after the end are dropped.
   const bool* runningFlag() const { return &m_running; }
-  const assess::CancelToken& token() const { return m_token; }
 
   /// A new run (see the top of this file); the token to hand the service.
   assess::CancelToken begin(const QString& status);
