@@ -8,7 +8,6 @@
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QRegularExpression>
 #include <QSaveFile>
 #include <QSvgRenderer>
 #include <QTextDocument>
@@ -22,37 +21,6 @@
 #include "bulkshift/pdf/pdf_html.hpp"
 
 namespace bulkshift::pdf {
-
-QString htmlWithImages(QTextDocument& doc, const std::string& htmlIn, double scale) {
-  const QString html = QString::fromStdString(htmlIn);
-  static const QRegularExpression svgRe(QStringLiteral("<svg\\b.*?</svg>"), QRegularExpression::DotMatchesEverythingOption);
-  QString out;
-  qsizetype pos = 0;
-  int n = 0;
-  auto it = svgRe.globalMatch(html);
-  while (it.hasNext()) {
-    const auto m = it.next();
-    out += html.mid(pos, m.capturedStart() - pos);
-    pos = m.capturedEnd();
-    QSvgRenderer r(m.captured(0).toUtf8());
-    QSizeF sz = r.defaultSize();
-    if (sz.isEmpty()) sz = QSizeF(760, 460);
-    const double w = std::min(640.0, sz.width());
-    const QSize px = (sz * (w / sz.width()) * scale * 2).toSize();
-    QImage img(px, QImage::Format_ARGB32_Premultiplied);
-    img.fill(Qt::white);
-    {
-      QPainter p(&img);
-      p.setRenderHint(QPainter::Antialiasing);
-      r.render(&p);
-    }
-    const QUrl url(QStringLiteral("bsfig://%1").arg(n++));
-    doc.addResource(QTextDocument::ImageResource, url, img);
-    out += QStringLiteral("<img src=\"%1\" width=\"%2\">").arg(url.toString()).arg(static_cast<int>(w));
-  }
-  out += html.mid(pos);
-  return out;
-}
 
 namespace {
 

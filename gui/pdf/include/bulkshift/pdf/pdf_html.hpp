@@ -20,7 +20,4 @@ namespace bulkshift::pdf {
 /// figures at `scale` x 2 device pixels per CSS pixel.
 QString reportDocumentHtml(QTextDocument& doc, const rules::Report& report, double scale);
 
-/// Any HTML with its inline <svg>...</svg> replaced by <img> of image resources of `doc`.
-QString htmlWithImages(QTextDocument& doc, const std::string& html, double scale);
-
 }  // namespace bulkshift::pdf
