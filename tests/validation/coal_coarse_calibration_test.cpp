@@ -60,11 +60,8 @@ TEST(CoalCoarse, ShippedConditionsNameTheCalibratedCase) {
 }
 
 TEST(CoalCoarse, CalibratedMaterialGivesTheTargetAngleOfRepose) {
-  auto req = assess::loadTiltCase(series::sourceDir() + "/examples/coal-coarse-tilt.json", {"/solver/threads=2"});
-  ASSERT_EQ(req.seeds.size(), 3u);
-  assess::NullProgress p;
-  assess::CancelToken c;
-  const auto r = assess::runTilt(req, p, c);
+  const auto r = series::runCase("examples/coal-coarse-tilt.json", {"/solver/threads=2"});
+  ASSERT_EQ(r.seeds.size(), 3u);
   const double mean = series::meanRepose(r, "coal-coarse-grained");
   EXPECT_EQ(r.repose.count, 3);
   EXPECT_NEAR(mean, kTargetDeg, kToleranceDeg);

@@ -47,14 +47,11 @@ TEST(SeedRepose, CalibratedMaterialGivesTheSeedsAngleOfRepose) {
   EXPECT_EQ(mat.at("rolling_friction").get<double>(), 0.654);
   EXPECT_EQ(mat.at("friction").get<double>(), 1.5);
   mat["youngs_modulus_pa"] = 5e6;
-  auto req = assess::loadTiltCase(series::sourceDir() + "/examples/seed-hold-tilt.json",
-                                  {"/material=" + mat.dump(), "/particles/size/d_min_m=0.0045",
-                                   "/particles/size/d_max_m=0.0055", "/tilt/stop_after_failure_deg=1",
-                                   "/solver/threads=2"});
-  ASSERT_EQ(req.seeds.size(), 3u);
-  assess::NullProgress p;
-  assess::CancelToken c;
-  const auto r = assess::runTilt(req, p, c);
+  const auto r = series::runCase("examples/seed-hold-tilt.json",
+                                 {"/material=" + mat.dump(), "/particles/size/d_min_m=0.0045",
+                                  "/particles/size/d_max_m=0.0055", "/tilt/stop_after_failure_deg=1",
+                                  "/solver/threads=2"});
+  ASSERT_EQ(r.seeds.size(), 3u);
   const double mean = series::meanRepose(r, "cellulose-acetate-seed-repose (5 mm, E 5e6)");
   EXPECT_EQ(r.repose.count, 3);
   EXPECT_NEAR(mean, kTargetDeg, kToleranceDeg);

@@ -18,12 +18,17 @@ inline std::string sourceDir() {
   return s ? s : ".";
 }
 
-inline bulkshift::assess::TiltResult run(std::vector<std::string> sets, const std::string& file = "examples/quick-tilt.json") {
-  sets.push_back("/tilt/coarse_step_deg=2");
+/// Runs the tilt case `file` (relative to the source tree) with the --set edits `sets`.
+inline bulkshift::assess::TiltResult runCase(const std::string& file, const std::vector<std::string>& sets) {
   auto req = bulkshift::assess::loadTiltCase(sourceDir() + "/" + file, sets);
   bulkshift::assess::NullProgress p;
   bulkshift::assess::CancelToken c;
   return bulkshift::assess::runTilt(req, p, c);
+}
+
+inline bulkshift::assess::TiltResult run(std::vector<std::string> sets, const std::string& file = "examples/quick-tilt.json") {
+  sets.push_back("/tilt/coarse_step_deg=2");
+  return runCase(file, sets);
 }
 
 /// The seed-mean repose angle in degrees; fails the test when a seed found none.
