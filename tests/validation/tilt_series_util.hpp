@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the tilting-test parameter series (tilt_*_series_test.cpp): the quick box of
-// examples/quick-tilt.json with coarse 2 deg steps while the bed is quiet, three seeds.
+// examples/quick-tilt.json with coarse 2 deg steps while the bed is quiet, three seeds; and
+// by the calibrated-material tests (runCase, meanRepose).
 #include <gtest/gtest.h>
 
 #include <cstdio>
