@@ -259,8 +259,11 @@ TEST(Cli, TiltBadInput) {
 
 TEST(Cli, TiltQuickRun) {
   Sandbox s;
+  // The quick box half filled (about 140 grains) with 2 deg steps while the bed is quiet: a
+  // third of the full box's time (6 s against 19 s here), and it still fails (about 31 deg),
+  // so both snapshots are written. What is checked is the command's output, not the angles.
   const Outcome r = s.run({"tilt", kSource + "/examples/quick-tilt.json", "--out", "out", "--seeds", "1", "--threads",
-                           "1", "--json", "tilt.json"});
+                           "1", "--json", "tilt.json", "--set", "/fill/height_m=0.015", "--set", "/tilt/coarse_step_deg=2"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("angle of repose (IMSBC)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("UNVERIFIED"), std::string::npos) << r.out;

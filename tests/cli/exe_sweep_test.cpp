@@ -32,13 +32,35 @@ std::vector<std::string> sweepArgs(const std::string& out, std::vector<std::stri
   return a;
 }
 
+/// The uninterrupted sweep of sweepArgs, run once per test process (the first test that asks
+/// for it) and shared by the tests that compare against it: the folder of its outputs.
+const fs::path& wholeSweep() {
+  struct Whole {
+    fs::path dir = fs::temp_directory_path() / ("bulkshift_sweep_" + std::to_string(::getpid()) + "_whole");
+    exe::Outcome outcome;
+    Whole() {
+      fs::remove_all(dir);
+      fs::create_directories(dir);
+      outcome = sweeptest::runProgram(dir, sweepArgs("whole"));
+    }
+    ~Whole() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  };
+  static const Whole w;
+  EXPECT_EQ(w.outcome.code, 0) << w.outcome.err;
+  EXPECT_NE(w.outcome.out.find("6 cases (6 run, 0 resumed)"), std::string::npos) << w.outcome.out;
+  static const fs::path out = w.dir / "whole";
+  return out;
+}
+
 }  // namespace
 
 TEST(ExeSweepInterrupt, SignalAfterTheFirstCaseThenResumeGivesTheSameBytes) {
   exe::Sandbox s("sweep");
-  const exe::Outcome whole = sweeptest::runProgram(s.dir(), sweepArgs("whole"));
-  ASSERT_EQ(whole.code, 0) << whole.err;
-  EXPECT_NE(whole.out.find("6 cases (6 run, 0 resumed)"), std::string::npos) << whole.out;
+  const fs::path& whole = wholeSweep();
+  ASSERT_FALSE(::testing::Test::HasFailure());
 
   for (const int sig : {SIGINT, SIGTERM}) {
     const std::string name = sig == SIGINT ? "int" : "term";
@@ -68,9 +90,9 @@ TEST(ExeSweepInterrupt, SignalAfterTheFirstCaseThenResumeGivesTheSameBytes) {
     const std::string counts = "6 cases (" + std::to_string(6 - kept) + " run, " + std::to_string(kept) + " resumed)";
     EXPECT_NE(resumed.out.find(counts), std::string::npos) << resumed.out;
     EXPECT_EQ(resumed.out.find("continued from a checkpoint") != std::string::npos, checkpoints == 1) << resumed.out;
-    EXPECT_EQ(exe::slurp(cut / "sweep.csv"), exe::slurp(s.dir() / "whole/sweep.csv"));
-    EXPECT_EQ(exe::slurp(cut / "sweep.json"), exe::slurp(s.dir() / "whole/sweep.json"));
-    sweeptest::expectSameSweep(s.dir() / "whole", cut);
+    EXPECT_EQ(exe::slurp(cut / "sweep.csv"), exe::slurp(whole / "sweep.csv"));
+    EXPECT_EQ(exe::slurp(cut / "sweep.json"), exe::slurp(whole / "sweep.json"));
+    sweeptest::expectSameSweep(whole, cut);
   }
 }
 
@@ -79,8 +101,8 @@ TEST(ExeSweepInterrupt, SignalAfterTheFirstCaseThenResumeGivesTheSameBytes) {
 // leaves, and the sweep run again continues it and ends with the uninterrupted bytes.
 TEST(ExeSweepInterrupt, KillDashNineContinuesFromThePeriodicCheckpoint) {
   exe::Sandbox s("sweep");
-  const exe::Outcome whole = sweeptest::runProgram(s.dir(), sweepArgs("whole"));
-  ASSERT_EQ(whole.code, 0) << whole.err;
+  const fs::path& whole = wholeSweep();
+  ASSERT_FALSE(::testing::Test::HasFailure());
   const fs::path cut = s.dir() / "kill";
   auto checkpoints = [&] {
     int n = 0;
@@ -101,7 +123,7 @@ TEST(ExeSweepInterrupt, KillDashNineContinuesFromThePeriodicCheckpoint) {
             std::string::npos)
       << again.out;
   EXPECT_NE(again.out.find("continued from a checkpoint"), std::string::npos) << again.out;
-  sweeptest::expectSameSweep(s.dir() / "whole", cut);
+  sweeptest::expectSameSweep(whole, cut);
 }
 
 // A finished case is reused only for the same case document: another duration runs it again.
@@ -155,20 +177,20 @@ TEST(ExeSweepInterrupt, CheckpointOfAnotherCaseDocumentIsNotContinued) {
 // case document counts as pending, as a sweep would run it again.
 TEST(ExeSweepTabulate, TablesTheFinishedCasesAndRunsNothing) {
   exe::Sandbox s("sweep");
-  const exe::Outcome whole = sweeptest::runProgram(s.dir(), sweepArgs("whole"));
-  ASSERT_EQ(whole.code, 0) << whole.err;
-  const std::string wholeCsv = exe::slurp(s.dir() / "whole/sweep.csv");
+  const fs::path& whole = wholeSweep();
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  const std::string wholeCsv = exe::slurp(whole / "sweep.csv");
   // A table has no "nan": not applicable (no capsize) is an empty field.
   EXPECT_EQ(wholeCsv.find("nan", wholeCsv.find('\n')), std::string::npos) << wholeCsv;  // the header has "dominant"
   EXPECT_NE(wholeCsv.find(",0,,"), std::string::npos) << wholeCsv;  // not capsized, no capsize time
-  EXPECT_NE(exe::slurp(s.dir() / "whole/sweep.json").find("\"complete\": true"), std::string::npos);
-  ASSERT_TRUE(fs::exists(s.dir() / "whole/response_A0.01.svg"));
-  ASSERT_TRUE(fs::exists(s.dir() / "whole/response_A0.005.svg"));
+  EXPECT_NE(exe::slurp(whole / "sweep.json").find("\"complete\": true"), std::string::npos);
+  ASSERT_TRUE(fs::exists(whole / "response_A0.01.svg"));
+  ASSERT_TRUE(fs::exists(whole / "response_A0.005.svg"));
 
   const fs::path part = s.dir() / "part";
   fs::create_directories(part / "cases");
   const std::vector<std::string> missing{"frozen_A0.005_w4.2", "frozen_A0.01_w4"};
-  for (const auto& e : fs::directory_iterator(s.dir() / "whole/cases")) {
+  for (const auto& e : fs::directory_iterator(whole / "cases")) {
     const std::string name = e.path().filename().string();
     if (std::find(missing.begin(), missing.end(), name) == missing.end())
       fs::copy(e.path(), part / "cases" / name, fs::copy_options::recursive);
@@ -211,9 +233,9 @@ TEST(ExeSweepTabulate, TablesTheFinishedCasesAndRunsNothing) {
   EXPECT_EQ(nulls, 2);
 
   // The two missing cases come in (one made from another case document first: pending still).
-  fs::copy(s.dir() / "whole/cases" / missing[0], part / "cases" / missing[0], fs::copy_options::recursive);
+  fs::copy(whole / "cases" / missing[0], part / "cases" / missing[0], fs::copy_options::recursive);
   {
-    auto r = nlohmann::json::parse(exe::slurp(s.dir() / "whole/cases" / missing[1] / "result.json"));
+    auto r = nlohmann::json::parse(exe::slurp(whole / "cases" / missing[1] / "result.json"));
     r["case_document"]["roll"]["duration_s"] = 601;
     fs::create_directories(part / "cases" / missing[1]);
     std::ofstream(part / "cases" / missing[1] / "result.json") << r.dump(1);
@@ -222,11 +244,11 @@ TEST(ExeSweepTabulate, TablesTheFinishedCasesAndRunsNothing) {
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.out.find("6 cases (5 finished, 1 pending; tabulated, none run)"), std::string::npos) << again.out;
   fs::remove_all(part / "cases" / missing[1]);
-  fs::copy(s.dir() / "whole/cases" / missing[1], part / "cases" / missing[1], fs::copy_options::recursive);
+  fs::copy(whole / "cases" / missing[1], part / "cases" / missing[1], fs::copy_options::recursive);
   const exe::Outcome all = sweeptest::runProgram(s.dir(), sweepArgs("part", {"--tabulate"}));
   ASSERT_EQ(all.code, 0) << all.err;
   EXPECT_NE(all.out.find("6 cases (6 finished, 0 pending; tabulated, none run)"), std::string::npos) << all.out;
-  sweeptest::expectSameSweep(s.dir() / "whole", part);
+  sweeptest::expectSameSweep(whole, part);
 
   // Nothing to tabulate, and --tabulate with --resume: usage errors, exit 2.
   const exe::Outcome none = sweeptest::runProgram(s.dir(), sweepArgs("nowhere", {"--tabulate"}));

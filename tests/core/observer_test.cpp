@@ -59,9 +59,11 @@ class RecordingTilt final : public TiltObserver {
   std::map<std::size_t, int> frames;
 };
 
+/// Two seeds of the quick box, half filled (about 140 grains: half the pour) and tilted to
+/// 6 deg: what is checked is the observer's plumbing, not the angles.
 TiltRequest shortTilt(int threads) {
-  return loadTiltCase(source("examples/quick-tilt.json"),
-                      {"/tilt/seeds=2", "/tilt/max_angle_deg=6", "/solver/threads=" + std::to_string(threads)});
+  return loadTiltCase(source("examples/quick-tilt.json"), {"/tilt/seeds=2", "/tilt/max_angle_deg=6", "/fill/height_m=0.015",
+                                                          "/solver/threads=" + std::to_string(threads)});
 }
 
 }  // namespace

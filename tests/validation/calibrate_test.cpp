@@ -57,14 +57,20 @@ TEST(Calibrate, RecoversARollingResistance) {
   EXPECT_NEAR(found, 0.2, 0.12);
   EXPECT_NEAR(r.evaluations[r.best].repose.mean, target, 0.5 * core::kDegToRad);
 
-  // The written material, run again, gives the calibrated angle.
+  // The written material, run again, gives the calibrated angle: its first seed alone (a
+  // seed runs on its own, docs/tilting-test.md "Seeds side by side") must give that seed's
+  // angle of the best evaluation exactly.
   const auto mat = assess::loadMaterialFile((dir / "calibrated-material.json").string());
   EXPECT_DOUBLE_EQ(mat.rollingFriction, found);
   auto again = req.tilt;
   again.base.world.materials.at(0) = mat;
+  again.seeds.resize(1);
   assess::NullProgress p2;
   const auto check = assess::runTilt(again, p2, c);
-  EXPECT_EQ(check.repose.mean, r.evaluations[r.best].repose.mean);
+  ASSERT_EQ(check.repose.perSeed.size(), 1u);
+  ASSERT_TRUE(check.repose.perSeed[0].has_value());
+  ASSERT_TRUE(r.evaluations[r.best].repose.perSeed.at(0).has_value());
+  EXPECT_EQ(*check.repose.perSeed[0], *r.evaluations[r.best].repose.perSeed[0]);
   EXPECT_TRUE(std::filesystem::exists(dir / "calibration.json"));
   EXPECT_TRUE(std::filesystem::exists(dir / "final" / "result.json"));
 }
