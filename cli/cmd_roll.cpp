@@ -111,6 +111,17 @@ int runRoll(const po::variables_map& vm) {
     std::printf("no capsize\n");
   std::printf("cargo CoM shift (%.4g, %.4g) m, heel it leaves %s deg, moving fraction %.3f\n", x.comShift.x(),
               x.comShift.y(), r.residual.found ? deg(r.residual.heel).c_str() : "(none below the limit)", x.movingFraction);
+  if (const auto& f = r.flow) {
+    const std::string held = f->heldToRoll ? "held to " + deg(*f->heldToRoll) + " deg" : "no half-cycle held";
+    if (f->onsetRoll)
+      std::printf("cargo flow: from a roll of %s deg (%s; %d of %d half-cycles moved the CoM >= %.3g mm across the hold, "
+                  "the most %.3g mm at %s deg)\n",
+                  deg(*f->onsetRoll).c_str(), held.c_str(), f->flowing, f->halfCycles, f->threshold * 1e3,
+                  f->largestShift * 1e3, deg(f->largestShiftPeak).c_str());
+    else
+      std::printf("cargo flow: none (%s; no half-cycle of %d moved the CoM %.3g mm across the hold)\n", held.c_str(),
+                  f->halfCycles, f->threshold * 1e3);
+  }
   std::printf("M1 residual area %.4g m rad (required %.4g), margin %.3f; M2 min energy margin %.3f\n",
               r.residual.residualArea, r.residual.requiredArea, r.residual.margin, s.minEnergyMargin);
   if (r.critical) {

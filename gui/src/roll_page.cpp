@@ -236,14 +236,18 @@ void RollPage::showResults() {
   const std::string svg = assess::rollHistorySvg(frozen, granular);
   if (svg.empty()) m_history->setMessage(tr("Run the frozen and granular cargo: both roll histories are overlaid here."));
   else m_history->setSvg(svg);
+  // JSON pointers into result.json (docs/roll.md, "Outputs").
   const std::vector<std::pair<const char*, QString>> rows{
-      {"mean_roll_amplitude_deg", tr("mean roll amplitude (deg)")}, {"max_abs_roll_deg", tr("largest roll (deg)")},
-      {"roll_bias_deg", tr("mean heel (deg)")},                     {"window_peak_deg", tr("peak in the window (deg)")},
-      {"shift_heel_deg", tr("heel left by the shift (deg)")},       {"moving_fraction", tr("cargo fraction moving")},
-      {"limit_angle_deg", tr("limit angle (deg)")},                 {"capsized", tr("capsized")},
-      {"capsize_time_s", tr("capsize time (s)")},                   {"energy_residual_fraction", tr("energy residual (fraction)")}};
+      {"/mean_roll_amplitude_deg", tr("mean roll amplitude (deg)")}, {"/max_abs_roll_deg", tr("largest roll (deg)")},
+      {"/roll_bias_deg", tr("mean heel (deg)")},                     {"/window_peak_deg", tr("peak in the window (deg)")},
+      {"/shift_heel_deg", tr("heel left by the shift (deg)")},       {"/moving_fraction", tr("cargo fraction moving")},
+      {"/cargo_flow/onset_roll_deg", tr("cargo flows from a roll of (deg)")},
+      {"/cargo_flow/held_to_roll_deg", tr("cargo held to a roll of (deg)")},
+      {"/limit_angle_deg", tr("limit angle (deg)")},                 {"/capsized", tr("capsized")},
+      {"/capsize_time_s", tr("capsize time (s)")},                   {"/energy_residual_fraction", tr("energy residual (fraction)")}};
   m_metrics->setRowCount(static_cast<int>(rows.size()));
-  auto cell = [](const nlohmann::json& r, const char* key) {
+  auto cell = [](const nlohmann::json& r, const char* pointer) {
+    const nlohmann::json::json_pointer key(pointer);
     if (!r.is_object() || !r.contains(key)) return QStringLiteral("-");
     const auto& v = r[key];
     if (v.is_boolean()) return v.get<bool>() ? tr("YES") : tr("no");

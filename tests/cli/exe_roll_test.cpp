@@ -2,8 +2,11 @@
 // small granular run, exit codes and exact error lines, SIGINT cancellation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "exe_util.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -63,6 +66,9 @@ TEST(ExeRoll, FrozenPaperBargeWritesTheResult) {
   for (const char* k : {"max_abs_roll_deg", "mean_roll_amplitude_deg", "roll_bias_deg", "capsized", "capsize_time_s",
                         "dominant_frequencies_rad_per_s", "cargo_com_shift_m", "energy_residual_fraction"})
     EXPECT_TRUE(j.contains(k)) << k;
+  // A frozen cargo cannot flow: no flow summary, no half-cycle table.
+  EXPECT_TRUE(j["cargo_flow"].is_null());
+  EXPECT_FALSE(fs::exists(s.dir() / "out/half_cycles.csv"));
   // roll.md 7.5: from rest at A = 0.01 m, 4.4 rad/s, the frozen barge exceeds 30 deg within 50 s (34 deg).
   EXPECT_GT(j["max_abs_roll_deg"].get<double>(), 30.0);
   EXPECT_LT(j["max_abs_roll_deg"].get<double>(), 40.0);
@@ -94,6 +100,14 @@ TEST(ExeRoll, SmallGranularRun) {
   EXPECT_GT(j["cargo_body"]["particles"].get<int>(), 50);
   EXPECT_NEAR(j["cargo_body"]["mass_kg"].get<double>(), 37.4, 1e-9);
   EXPECT_LT(j["energy_residual_fraction"].get<double>(), 0.01);
+  // The cargo flow per half-cycle: the summary in result.json and the table, one row a
+  // half-cycle, as many as the summary counts.
+  ASSERT_TRUE(j["cargo_flow"].is_object());
+  EXPECT_GT(j["cargo_flow"]["threshold_m"].get<double>(), 0.0);
+  const std::string table = slurp(s.dir() / "out/half_cycles.csv");
+  EXPECT_EQ(table.rfind("start_s,end_s,peak_deg,com_shift_x_m,net_com_shift_x_m,max_moving_fraction,flows\n", 0), 0u);
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), j["cargo_flow"]["half_cycles"].get<int>() + 1);
+  EXPECT_NE(r.out.find("cargo flow: "), std::string::npos) << r.out;
 }
 
 TEST(ExeRoll, UsageAndInputErrors) {

@@ -263,3 +263,102 @@ TEST(RollMargins, CriticalAmplitudeBisectsToTolerance) {
   const CriticalAmplitude none = criticalAmplitude(4.4, [](double, double) { return false; }, spec, np, CancelToken{});
   EXPECT_FALSE(none.found);
 }
+
+// ---- cargo flow per half-cycle (roll_analysis.cpp: halfCycles, cargoFlow) -------------------
+// A synthetic series with known answers: phi = a_k sin(w t) over half-cycle k (a_k growing
+// from 20 to 40 deg and falling back), sampled every 0.01 s as a run is; the cargo CoM across
+// the hold is (i) an elastic give, c sin(phi), which a heel loads and the upright unloads, and
+// (ii) permanent steps of known size placed at the crest of chosen half-cycles.
+namespace {
+
+struct SyntheticFlow {
+  RollSeries series;
+  std::vector<double> amplitudes;  // rad, per half-cycle
+  std::vector<double> steps;       // m, the permanent step in each half-cycle (0: none)
+};
+
+SyntheticFlow syntheticFlow(double elastic) {
+  SyntheticFlow f;
+  const double w = 4.5, half = kPi / w, dt = 0.01;
+  const int n = 16;
+  for (int k = 0; k < n; ++k) {
+    const double up = k < n / 2 ? k : n - 1 - k;  // 0..7..0
+    f.amplitudes.push_back((20.0 + 20.0 * up / 7.0) * kDegToRad);
+    f.steps.push_back(k == 6 ? 1.0e-3 : k == 7 ? -2.5e-3 : k == 9 ? 0.2e-3 : k == 10 ? -0.4e-3 : 0.0);
+  }
+  double permanent = 0.0;
+  int nextStep = 0;
+  // Starts a quarter period before the first crossing (phi < 0, rising): the part before the
+  // first crossing is not a half-cycle.
+  for (double t = -0.5 * half; t < n * half; t += dt) {
+    const int k = t < 0.0 ? -1 : static_cast<int>(t / half);
+    const double a = k < 0 ? f.amplitudes[0] : f.amplitudes[static_cast<std::size_t>(std::min(k, n - 1))];
+    const double phi = a * std::sin(w * t);
+    // The step of half-cycle k is taken at its crest (t = (k + 1/2) half).
+    while (nextStep < n && t >= (nextStep + 0.5) * half) permanent += f.steps[static_cast<std::size_t>(nextStep++)];
+    RollSample q;
+    q.t = t + 0.5 * half;  // series time from 0
+    q.phi = phi;
+    q.cargoCom = {permanent - elastic * std::sin(phi), -0.05};
+    q.movingFraction = 0.0;
+    f.series.samples.push_back(q);
+  }
+  return f;
+}
+
+}  // namespace
+
+TEST(RollFlow, HalfCyclesAreTheExcursionsBetweenUprightInstants) {
+  const SyntheticFlow f = syntheticFlow(0.0);
+  const auto h = halfCycles(f.series);
+  // 16 half-cycles of pi/w; the series ends just before the 17th crossing.
+  ASSERT_EQ(h.size(), 15u);
+  const double half = kPi / 4.5;
+  // The instant of a crossing, interpolated linearly between the samples around it: the sine's
+  // curvature vanishes at its zeros, leaving its cubic term, (w dt)^3 / 6 / w = 3.4e-6 s at
+  // most; and the synthetic amplitude changes there, so the two samples lie on sines of
+  // amplitudes a and a' and the instant is off by up to dt |a' - a| / (a + a') more (6.7e-4 s
+  // at most here).
+  auto crossingError = [&](std::size_t k) {
+    const double a = f.amplitudes[k], b = f.amplitudes[std::min(k + 1, f.amplitudes.size() - 1)];
+    return 3.5e-6 + 0.01 * std::abs(b - a) / (a + b);
+  };
+  for (std::size_t k = 0; k < h.size(); ++k) {
+    const double kk = static_cast<double>(k);
+    EXPECT_NEAR(h[k].start, (kk + 0.5) * half, k ? crossingError(k - 1) : 3.5e-6) << k;
+    EXPECT_NEAR(h[k].end, (kk + 1.5) * half, crossingError(k)) << k;
+    // The peak is the sample nearest the crest: within (w dt / 2)^2 / 2 = 2.5e-4 of the amplitude.
+    EXPECT_NEAR(std::abs(h[k].peak), f.amplitudes[k], 2.6e-4 * f.amplitudes[k]) << k;
+    EXPECT_EQ(h[k].peak > 0.0, k % 2 == 0) << k;
+    // The permanent steps come out exactly (the CoM is constant but for them).
+    EXPECT_DOUBLE_EQ(h[k].shift, f.steps[k]) << k;
+  }
+  // With a threshold of 0.3 mm (0.1 d of 3 mm grains): half-cycles 6 (1 mm at 37 deg), 7
+  // (-2.5 mm at 40 deg) and 10 (-0.4 mm at 31 deg) flow; 9 (0.2 mm) does not.
+  const CargoFlow c = cargoFlow(h, 0.3e-3);
+  EXPECT_EQ(c.halfCycles, 15);
+  EXPECT_EQ(c.flowing, 3);
+  ASSERT_TRUE(c.onsetRoll.has_value());
+  EXPECT_NEAR(*c.onsetRoll, f.amplitudes[10], 2.6e-4 * f.amplitudes[10]);
+  ASSERT_TRUE(c.heldToRoll.has_value());  // half-cycle 8, at 40 deg again, held
+  EXPECT_NEAR(*c.heldToRoll, f.amplitudes[8], 2.6e-4 * f.amplitudes[8]);
+  EXPECT_DOUBLE_EQ(c.largestShift, -2.5e-3);
+  EXPECT_LT(c.largestShiftPeak, 0.0);  // half-cycle 7 is to the negative side
+  // Above every step, nothing flows.
+  const CargoFlow none = cargoFlow(h, 3e-3);
+  EXPECT_EQ(none.flowing, 0);
+  EXPECT_FALSE(none.onsetRoll.has_value());
+}
+
+TEST(RollFlow, AnElasticGiveIsNotFlow) {
+  // A reversible CoM motion of 2 mm at 40 deg (c = 3.1 mm), seven times the threshold, taken
+  // at the upright instants: the sample nearest a crossing is within w dt / 2 = 0.0225 rad x
+  // a_k of phi = 0, so at most c x 0.0225 x 0.70 x 2 = 0.1 mm of it shows in a half-cycle.
+  const SyntheticFlow f = syntheticFlow(3.1e-3);
+  const auto h = halfCycles(f.series);
+  ASSERT_EQ(h.size(), 15u);
+  for (std::size_t k = 0; k < h.size(); ++k) EXPECT_NEAR(h[k].shift, f.steps[k], 0.1e-3) << k;
+  const CargoFlow c = cargoFlow(h, 0.3e-3);
+  EXPECT_EQ(c.flowing, 3);
+  // Taken at the crests instead, the same give would read as 4 mm of flow each half-cycle.
+}

@@ -111,6 +111,58 @@ RollResponse analyseResponse(const RollSeries& s, double omega, const SteadyStat
   return r;
 }
 
+std::vector<HalfCycle> halfCycles(const RollSeries& s) {
+  std::vector<HalfCycle> out;
+  const auto& q = s.samples;
+  // The crossings of phi = 0: the instant linearly interpolated, the CoM taken at the sample
+  // nearer to it (samples are sample_interval_s apart: the CoM of a bed at rest moves little
+  // in one).
+  struct Crossing {
+    double t;
+    std::size_t k;  // the sample nearer the crossing
+  };
+  std::vector<Crossing> xs;
+  for (std::size_t k = 1; k < q.size(); ++k) {
+    const double a = q[k - 1].phi, b = q[k].phi;
+    if ((a >= 0.0) != (b >= 0.0)) {  // phi = 0 counts to the positive side
+      const double u = a / (a - b);
+      xs.push_back({q[k - 1].t + u * (q[k].t - q[k - 1].t), u < 0.5 ? k - 1 : k});
+    }
+  }
+  for (std::size_t c = 1; c < xs.size(); ++c) {
+    HalfCycle h;
+    h.start = xs[c - 1].t;
+    h.end = xs[c].t;
+    for (std::size_t k = xs[c - 1].k; k <= xs[c].k; ++k) {
+      if (std::abs(q[k].phi) > std::abs(h.peak)) h.peak = q[k].phi;
+      h.movingFraction = std::max(h.movingFraction, q[k].movingFraction);
+    }
+    h.shift = q[xs[c].k].cargoCom.x() - q[xs[c - 1].k].cargoCom.x();
+    out.push_back(h);
+  }
+  return out;
+}
+
+CargoFlow cargoFlow(const std::vector<HalfCycle>& cycles, double threshold) {
+  CargoFlow f;
+  f.threshold = threshold;
+  f.halfCycles = static_cast<int>(cycles.size());
+  for (const auto& h : cycles) {
+    const double a = std::abs(h.peak);
+    if (std::abs(h.shift) >= threshold) {
+      ++f.flowing;
+      f.onsetRoll = f.onsetRoll ? std::min(*f.onsetRoll, a) : a;
+    } else {
+      f.heldToRoll = f.heldToRoll ? std::max(*f.heldToRoll, a) : a;
+    }
+    if (std::abs(h.shift) > std::abs(f.largestShift)) {
+      f.largestShift = h.shift;
+      f.largestShiftPeak = h.peak;
+    }
+  }
+  return f;
+}
+
 ResidualStability residualStability(const RestoringMoment& total, double displacement, double cargoMass, Vec2 d,
                                     double limitAngle, double lengthScale, double g) {
   ResidualStability r;

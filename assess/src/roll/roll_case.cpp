@@ -64,7 +64,7 @@ void readRoll(const Reporter& rep, const json* node, RollRequest& q) {
                  {"axis", "limit", "limit_deg", "added_inertia_kg_m2", "linear_damping_n_m_s_per_rad", "damping_ratio",
                   "quadratic_damping_n_m_s2_per_rad2", "wave_slope_coefficient", "duration_s", "time_step_s",
                   "initial_heel_deg", "initial_rate_deg_per_s", "sample_interval_s", "steady_periods",
-                  "stop_at_capsize"},
+                  "flow_shift_diameters", "stop_at_capsize"},
                  "a roll object");
   if (!r.ok()) return;
   if (const json* v = r.get("axis")) {
@@ -105,6 +105,7 @@ void readRoll(const Reporter& rep, const json* node, RollRequest& q) {
                  r.get(key));
   }
   r.number("steady_periods", q.steady.periods, Range::gt(0));
+  r.number("flow_shift_diameters", q.flowShiftDiameters, Range::gt(0));
   r.boolean("stop_at_capsize", q.run.stopAtCapsize);
 }
 
@@ -557,6 +558,10 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
   res.response = analyseResponse(res.series, wave.omega, req.steady);
   res.residual = residualStability(totalIntact, disp, cargoMass, res.response.comShift, res.limitAngle, req.lengthScale, g);
   res.response.shiftHeel = res.residual.heel;
+  if (gp) {
+    res.halfCycles = halfCycles(res.series);
+    res.flow = cargoFlow(res.halfCycles, req.flowShiftDiameters * gran.model->dMean);
+  }
 
   if (req.criticalAmplitude) {
     if (req.cargo == CargoMode::Granular)

@@ -1,4 +1,5 @@
-// Roll outputs: result.json, roll.csv, roll_history.svg, energy.svg (docs/roll.md, "Outputs").
+// Roll outputs: result.json, roll.csv, half_cycles.csv (granular), roll_history.svg, energy.svg
+// (docs/roll.md, "Outputs").
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -52,6 +53,23 @@ nlohmann::json RollResult::toJson() const {
   j["cargo_com_shift_m"] = {rr.comShift.x(), rr.comShift.y()};
   j["shift_heel_deg"] = residual.found ? deg(residual.heel) : json(nullptr);
   j["moving_fraction"] = rr.movingFraction;
+  if (flow) {
+    auto opt = [&](const std::optional<double>& v) { return v ? deg(*v) : json(nullptr); };
+    j["cargo_flow"] = {
+        {"criterion", "a half-cycle of roll (from one upright instant to the next) flows when the cargo CoM moves across "
+                      "the hold by at least flow_shift_diameters x d_mean over it (the bed's elastic give is unloaded at "
+                      "both ends)"},
+        {"flow_shift_diameters", q.flowShiftDiameters},
+        {"threshold_m", flow->threshold},
+        {"half_cycles", flow->halfCycles},
+        {"flowing_half_cycles", flow->flowing},
+        {"onset_roll_deg", opt(flow->onsetRoll)},
+        {"held_to_roll_deg", opt(flow->heldToRoll)},
+        {"largest_half_cycle_shift_m", flow->largestShift},
+        {"largest_shift_peak_deg", deg(flow->largestShiftPeak)}};
+  } else {
+    j["cargo_flow"] = nullptr;
+  }
   j["energy_residual_fraction"] = s.energyResidualFraction;
   j["steady_state"] = {{"rule", "the last " + std::to_string(q.steady.periods) + " wave periods, at most " +
                                     std::to_string(q.steady.maxFraction) + " of the run"},
@@ -148,6 +166,19 @@ void writeRollOutputs(const RollResult& r, const std::string& dir) {
       o << b;
     }
     core::writeFileAtomic((d / "roll.csv").string(), o.str());
+  }
+  if (r.flow) {
+    std::ostringstream o;
+    o << "start_s,end_s,peak_deg,com_shift_x_m,net_com_shift_x_m,max_moving_fraction,flows\n";
+    double net = 0.0;
+    char b[256];
+    for (const auto& h : r.halfCycles) {
+      net += h.shift;
+      std::snprintf(b, sizeof b, "%.6f,%.6f,%.6f,%.6g,%.6g,%.4f,%d\n", h.start, h.end, h.peak * kRadToDeg, h.shift, net,
+                    h.movingFraction, std::abs(h.shift) >= r.flow->threshold ? 1 : 0);
+      o << b;
+    }
+    core::writeFileAtomic((d / "half_cycles.csv").string(), o.str());
   }
   {
     svg::LinePlot p;

@@ -279,6 +279,34 @@ struct RollResponse {
 
 RollResponse analyseResponse(const RollSeries& s, double omega, const SteadyStateRule& rule = {});
 
+/// One half-cycle of the roll: from a crossing of phi = 0 to the next, the excursion to one
+/// side. Taken between upright instants, the cargo CoM's change over it leaves out the bed's
+/// elastic give, which the heel loads and the upright position unloads: what remains is the
+/// grains' permanent movement (docs/roll.md, "Cargo flow per half-cycle").
+struct HalfCycle {
+  double start = 0.0, end = 0.0;  ///< s
+  double peak = 0.0;              ///< rad, signed: the largest |phi| in it
+  double shift = 0.0;             ///< m: the cargo CoM's change across the hold (hull x) over it
+  double movingFraction = 0.0;    ///< the largest moving fraction in it
+};
+/// The complete half-cycles of a series: from its first crossing of phi = 0 to its last (the
+/// part before the first crossing and after the last is left out). Empty with fewer than two
+/// crossings.
+std::vector<HalfCycle> halfCycles(const RollSeries& s);
+
+/// At what roll the cargo flows: half-cycles whose |shift| reaches `threshold` (m; the case's
+/// roll.flow_shift_diameters x the grains' mean diameter) flow, the others hold.
+struct CargoFlow {
+  double threshold = 0.0;                 ///< m
+  int halfCycles = 0;                     ///< complete half-cycles in the run
+  int flowing = 0;                        ///< of them, those that reached the threshold
+  std::optional<double> onsetRoll;        ///< rad: the smallest |peak| of a flowing half-cycle
+  std::optional<double> heldToRoll;       ///< rad: the largest |peak| of a half-cycle that held
+  double largestShift = 0.0;              ///< m, signed: the half-cycle with the largest |shift|
+  double largestShiftPeak = 0.0;          ///< rad, signed: that half-cycle's peak
+};
+CargoFlow cargoFlow(const std::vector<HalfCycle>& cycles, double threshold);
+
 // ---- capsize margins (roll.md section 5) -------------------------------------------------
 /// M1: residual stability after a cargo shift. The heeling moment of the shift d (hull
 /// axes; restoring sign convention) is M_h(phi) = -m_c g (d_x cos phi - d_y sin phi); the heel phi_h is the first
@@ -346,6 +374,9 @@ struct RollRequest {
   Excitation wave;                      ///< omega, amplitude, phase, ramp (the rest is derived)
   RollRunSettings run;
   SteadyStateRule steady;
+  /// A half-cycle of roll flows when the cargo CoM moves at least this many mean grain
+  /// diameters across the hold over it (granular cargo; roll.flow_shift_diameters).
+  double flowShiftDiameters = 0.1;
   double lengthScale = 1.0;             ///< Froude scale of a model for M1 (full scale 1)
   bool criticalAmplitude = false;       ///< run M3 at the wave frequency
   CriticalAmplitudeSpec critical;
@@ -388,6 +419,8 @@ struct RollResult {
   RollSeries series;
   RollResponse response;
   ResidualStability residual;          ///< M1 after the simulated shift
+  std::vector<HalfCycle> halfCycles;   ///< granular cargo only (empty for frozen)
+  std::optional<CargoFlow> flow;       ///< granular cargo only
   std::optional<CriticalAmplitude> critical;  ///< M3
   double wallSeconds = 0.0;
   std::vector<std::string> warnings;
