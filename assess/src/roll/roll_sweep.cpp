@@ -174,7 +174,7 @@ nlohmann::json SweepResult::toJson() const {
     c["status"] = r.done() ? "done" : "pending";
     for (const char* k : {"max_abs_roll_deg", "mean_roll_amplitude_deg", "roll_bias_deg", "capsized", "capsize_time_s",
                           "dominant_frequencies_rad_per_s", "cargo_com_shift_m", "energy_residual_fraction",
-                          "m3_critical_amplitude"})
+                          "m3_critical_amplitude", "cargo_flow"})
       c[k] = r.done() && r.result.contains(k) ? r.result[k] : nullptr;
     rs.push_back(c);
   }
@@ -379,14 +379,15 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
   {
     std::ostringstream o;
     o << "cargo,omega_rad_per_s,amplitude_m,status,max_abs_roll_deg,mean_roll_amplitude_deg,roll_bias_deg,capsized,"
-         "capsize_time_s,dominant_frequency_rad_per_s,cargo_com_shift_x_m,energy_residual_fraction,critical_amplitude_m\n";
+         "capsize_time_s,dominant_frequency_rad_per_s,cargo_com_shift_x_m,energy_residual_fraction,critical_amplitude_m,"
+         "flow_onset_roll_deg\n";
     for (const auto& r : out.rows) {
       const auto& j = r.result;
       char head[160];
       std::snprintf(head, sizeof head, "%s,%.6g,%.6g,%s", cargoText(r.cargo).c_str(), r.omega, r.amplitude,
                     r.done() ? "done" : "pending");
       if (!r.done()) {
-        o << head << ",,,,,,,,,\n";
+        o << head << ",,,,,,,,,,\n";
         continue;
       }
       // A NaN is written to result.json as null: read back, it is NaN again.
@@ -396,11 +397,15 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
       if (j.contains("m3_critical_amplitude") && j["m3_critical_amplitude"].is_object() &&
           j["m3_critical_amplitude"]["critical_amplitude_m"].is_number())
         ac = j["m3_critical_amplitude"]["critical_amplitude_m"].get<double>();
+      // The roll the cargo flows from: empty for a frozen cargo, one that never flowed, or a
+      // case finished before the table had it.
+      const double onset = j.contains("cargo_flow") && j["cargo_flow"].is_object() ? field(j["cargo_flow"], "onset_roll_deg")
+                                                                                   : std::nan("");
       o << head << ',' << csvNum(field(j, "max_abs_roll_deg"), "%.4f") << ','
         << csvNum(field(j, "mean_roll_amplitude_deg"), "%.4f") << ',' << csvNum(field(j, "roll_bias_deg"), "%.4f") << ','
         << (j.value("capsized", false) ? 1 : 0) << ',' << csvNum(field(j, "capsize_time_s"), "%.4f") << ','
         << csvNum(f, "%.4f") << ',' << csvNum(sx, "%.6g") << ',' << csvNum(field(j, "energy_residual_fraction"), "%.3g")
-        << ',' << csvNum(ac, "%.6g") << '\n';
+        << ',' << csvNum(ac, "%.6g") << ',' << csvNum(onset, "%.4f") << '\n';
     }
     core::writeFileAtomic((dir / "sweep.csv").string(), o.str());
     core::writeFileAtomic((dir / "sweep.json").string(), out.toJson().dump(2) + "\n");
