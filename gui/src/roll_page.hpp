@@ -40,6 +40,8 @@ class RollPage final : public QWidget {
   /// Live views of the last run: observer samples received and frames drawn.
   int liveSamples() const { return m_liveSamples; }
   int liveFrames() const { return m_liveFrames; }
+  /// The response table (rows: the quantities of result.json; columns: name, frozen, granular).
+  const QTableWidget* metricsTable() const { return m_metrics; }
 
  signals:
   void runningChanged(bool running);

@@ -242,6 +242,18 @@ class MainWindowTest final : public QObject {
     QVERIFY(page->liveSamples() > 0);
     QVERIFY(page->liveFrames() > 0);
     QVERIFY(w->project().results().contains("roll_granular"));
+    // The cargo flow per half-cycle is in the granular result and in the table: 0.05 s holds
+    // no complete half-cycle, so no onset ("-"); the frozen cargo has none either.
+    const auto& flow = w->project().results()["roll_granular"]["cargo_flow"];
+    QVERIFY(flow.is_object());
+    QCOMPARE(flow.value("half_cycles", -1), 0);
+    const QTableWidget* table = page->metricsTable();
+    int row = -1;
+    for (int k = 0; k < table->rowCount(); ++k)
+      if (table->item(k, 0)->text() == QStringLiteral("cargo flows from a roll of (deg)")) row = k;
+    QVERIFY(row >= 0);
+    QCOMPARE(table->item(row, 1)->text(), QStringLiteral("-"));
+    QCOMPARE(table->item(row, 2)->text(), QStringLiteral("-"));
   }
 
   void sweepRunsWithProgressAndShowsTheCurves() {
