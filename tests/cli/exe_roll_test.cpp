@@ -2,8 +2,6 @@
 // small granular run, exit codes and exact error lines, SIGINT cancellation.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-
 #include "exe_util.hpp"
 
 #include <algorithm>
