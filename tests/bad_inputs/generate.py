@@ -165,6 +165,7 @@ j("roll/missing_vessel_file.json", roll(vessel="no-such-vessel.json"))
 j("roll/negative_omega.json", roll(wave={"omega_rad_per_s": -4.0, "amplitude_m": 0.01}))
 j("roll/duration_1e12.json", roll(roll={"duration_s": 1e12}))
 j("roll/sample_interval_zero.json", roll(roll={"duration_s": 1.0, "sample_interval_s": 0}))
+j("roll/flow_shift_negative.json", roll(cargo={"mode": "granular"}, roll={"duration_s": 1.0, "flow_shift_diameters": -0.1}))
 j("roll/particles_larger_than_hold.json",
   roll(cargo={"mode": "granular"}, particles={"size": {"d_min_m": 0.5, "d_max_m": 0.6}}))
 j("roll/time_step_above_stability.json", roll(cargo={"mode": "granular"}, solver={"time_step_s": 0.05}))

@@ -132,6 +132,7 @@ const std::vector<BadInput> kCatalogue = {
   {"roll/duration_1e12.json",             {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /roll/duration_s: expected at most 1e7 samples (duration_s / sample_interval_s; 1e+12 s / 0.01 s), got 1000000000000.0"},
   {"roll/sample_interval_tiny.json",      {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /roll/duration_s: expected at most 1e7 samples"},
   {"roll/sample_interval_zero.json",      {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /roll/sample_interval_s: expected a number > 0, got 0"},
+  {"roll/flow_shift_negative.json",       {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /roll/flow_shift_diameters: expected a number > 0, got -0.1"},
   {"roll/particles_larger_than_hold.json",{"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /particles/size: expected particles smaller than the container (0.34 m x 0.3 m), got a largest diameter of 0.6 m"},
   {"roll/time_step_above_stability.json", {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /solver/time_step_s: expected a time step <= the stability limit t_c/2 = "},
   {"roll/unknown_hold.json",              {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /hold: expected a hold name of the vessel (\"hold\") or an index 0..0, got \"no such hold\""},
