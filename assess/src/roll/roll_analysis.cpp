@@ -149,7 +149,7 @@ CargoFlow cargoFlow(const std::vector<HalfCycle>& cycles, double threshold) {
   f.halfCycles = static_cast<int>(cycles.size());
   for (const auto& h : cycles) {
     const double a = std::abs(h.peak);
-    if (std::abs(h.shift) >= threshold) {
+    if (flows(h, threshold)) {
       ++f.flowing;
       f.onsetRoll = f.onsetRoll ? std::min(*f.onsetRoll, a) : a;
     } else {

@@ -175,7 +175,7 @@ void writeRollOutputs(const RollResult& r, const std::string& dir) {
     for (const auto& h : r.halfCycles) {
       net += h.shift;
       std::snprintf(b, sizeof b, "%.6f,%.6f,%.6f,%.6g,%.6g,%.4f,%d\n", h.start, h.end, h.peak * kRadToDeg, h.shift, net,
-                    h.movingFraction, std::abs(h.shift) >= r.flow->threshold ? 1 : 0);
+                    h.movingFraction, flows(h, r.flow->threshold) ? 1 : 0);
       o << b;
     }
     core::writeFileAtomic((d / "half_cycles.csv").string(), o.str());

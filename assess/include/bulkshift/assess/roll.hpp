@@ -17,6 +17,7 @@
 /// The dynamics here know nothing of hull polygons: the hull enters through a restoring
 /// callback, so that the integrator and its tests stand alone; roll_case.cpp glues them to
 /// the Vessel of hull.hpp.
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -293,6 +294,8 @@ struct HalfCycle {
 /// part before the first crossing and after the last is left out). Empty with fewer than two
 /// crossings.
 std::vector<HalfCycle> halfCycles(const RollSeries& s);
+/// Whether a half-cycle flowed: its |shift| reached `threshold` (m).
+inline bool flows(const HalfCycle& h, double threshold) { return std::abs(h.shift) >= threshold; }
 
 /// At what roll the cargo flows: half-cycles whose |shift| reaches `threshold` (m; the case's
 /// roll.flow_shift_diameters x the grains' mean diameter) flow, the others hold.
