@@ -44,22 +44,22 @@ int runRoll(const po::variables_map& vm) {
   if (vm.count("cargo")) {
     const std::string c = vm["cargo"].as<std::string>();
     if (c != "frozen" && c != "granular") throw UsageError("--cargo: expected one of frozen|granular, got \"" + c + "\"");
-    args.sets.push_back("/cargo/mode=\"" + c + "\"");
+    args.sets.push_back("+/cargo/mode=\"" + c + "\"");
   }
   auto number = [&](const char* opt, const char* pointer, NumberRule rule) {
     if (!vm.count(opt)) return;
     const double v = checkNumber(opt, vm[opt].as<double>(), rule);
-    char b[64];
-    std::snprintf(b, sizeof b, "%.17g", v);
-    args.sets.push_back(std::string(pointer) + "=" + b);
+    char b[160];
+    std::snprintf(b, sizeof b, "+%s=%.17g", pointer, v);  // "+": make the objects on the way (applySets)
+    args.sets.emplace_back(b);
   };
   number("omega", "/wave/omega_rad_per_s", {NumberRule::Kind::Positive});
   number("amplitude", "/wave/amplitude_m", {NumberRule::Kind::NonNegative});
   number("duration", "/roll/duration_s", {NumberRule::Kind::Positive});
   int threads = 0;
   if (vm.count("threads")) threads = checkInteger("threads", vm["threads"].as<int>(), 1);
-  if (threads > 0) args.sets.push_back("/solver/threads=" + std::to_string(threads));
-  if (vm["critical-amplitude"].as<bool>()) args.sets.push_back("/margins/critical_amplitude/enabled=true");
+  if (threads > 0) args.sets.push_back("+/solver/threads=" + std::to_string(threads));
+  if (vm["critical-amplitude"].as<bool>()) args.sets.push_back("+/margins/critical_amplitude/enabled=true");
 
   const double checkpointEvery = checkpointInterval(vm);  // the options first, then the case
 

@@ -999,7 +999,11 @@ void applySets(nlohmann::json& doc, const std::vector<std::string>& sets, const 
       rep.error("--set", "expected POINTER=VALUE (e.g. /material/friction=0.3), got " + json(s).dump());
       continue;
     }
-    const std::string ptrText = s.substr(0, eq), valueText = s.substr(eq + 1);
+    std::string ptrText = s.substr(0, eq);
+    const std::string valueText = s.substr(eq + 1);
+    // "+/a/b=V": the objects on the way that are missing are made (empty) first.
+    const bool makeParents = ptrText.size() > 1 && ptrText[0] == '+' && ptrText[1] == '/';
+    if (makeParents) ptrText.erase(0, 1);
     json::json_pointer ptr;
     try {
       if (ptrText.empty() || ptrText[0] != '/') throw std::invalid_argument("no leading /");
@@ -1017,6 +1021,19 @@ void applySets(nlohmann::json& doc, const std::vector<std::string>& sets, const 
 
     const json::json_pointer parentPtr = ptr.parent_pointer();
     const std::string parentText = parentPtr.to_string().empty() ? "the document" : parentPtr.to_string();
+    if (makeParents && !doc.contains(parentPtr)) {
+      // Each missing level on the way becomes an empty object (inside an object only: an
+      // array or a plain value on the way is reported below, as without the +).
+      std::vector<std::string> tokens;
+      for (json::json_pointer p = parentPtr; !p.empty(); p = p.parent_pointer()) tokens.insert(tokens.begin(), p.back());
+      json* at = &doc;
+      for (const std::string& token : tokens) {
+        if (!at->is_object()) break;
+        json& next = (*at)[token];
+        if (next.is_null()) next = json::object();
+        at = &next;
+      }
+    }
     if (!doc.contains(parentPtr)) {
       rep.error(ptrText, "cannot --set: " + parentText + " does not exist");
       continue;

@@ -541,6 +541,21 @@ TEST(ApplySets, Errors) {
             "error: case.json: /walls/x: cannot --set: /walls is an array of 2 elements; expected an index in [0, 2] or -, got \"x\"");
 }
 
+// "+POINTER=VALUE" makes the missing objects on the way (the front ends' overrides, so that a
+// case without a solver object takes --threads); what exists is kept, and an array or a plain
+// value on the way is still an error.
+TEST(ApplySets, PlusMakesTheMissingObjectsOnTheWay) {
+  json doc = json::parse(R"({"roll": {"duration_s": 5, "prescribed": {"ramp_s": 2}}, "material": "mats/sand.json",
+    "walls": [1, 2]})");
+  applySets(doc, {"+/solver/threads=2", "+/roll/prescribed/amplitude_deg=30", "+/a/b/c=1"}, "case.json");
+  EXPECT_EQ(doc["solver"], json::parse(R"({"threads": 2})"));
+  EXPECT_EQ(doc["roll"], json::parse(R"({"duration_s": 5, "prescribed": {"ramp_s": 2, "amplitude_deg": 30}})"));
+  EXPECT_EQ(doc["a"], json::parse(R"({"b": {"c": 1}})"));
+  EXPECT_EQ(inputErrorText([&] { applySets(doc, {"+/material/friction=0.3", "+/walls/x/y=1"}, "case.json"); }),
+            "error: case.json: /material/friction: cannot --set: /material is string \"mats/sand.json\", not an object or array\n"
+            "error: case.json: /walls/x/y: cannot --set: /walls/x does not exist");
+}
+
 TEST(ApplySets, ThroughLoadCaseThenValidated) {
   TempDir t;
   const std::string p = t.write("case.json", R"({"container": {"width_m": 0.1, "height_m": 0.1}, "fill": {"height_m": 0.05}})");

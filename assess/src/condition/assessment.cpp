@@ -626,12 +626,12 @@ AssessmentResult runAssessment(const AssessmentRequest& req, ProgressSink& progr
       const auto w = c.voyage.regularWave();
       char b[96];
       if (w) {
-        std::snprintf(b, sizeof b, "/wave/amplitude_m=%.17g", w->first);
+        std::snprintf(b, sizeof b, "+/wave/amplitude_m=%.17g", w->first);
         sets.push_back(b);
-        std::snprintf(b, sizeof b, "/wave/omega_rad_per_s=%.17g", w->second);
+        std::snprintf(b, sizeof b, "+/wave/omega_rad_per_s=%.17g", w->second);
         sets.push_back(b);
       }
-      if (req.threads > 0) sets.push_back("/solver/threads=" + std::to_string(req.threads));
+      if (req.threads > 0) sets.push_back("+/solver/threads=" + std::to_string(req.threads));
       RollRequest rr = loadRollCase(c.simulate.rollCase, sets);
       if (!req.outDir.empty()) rr.outDir = (out / "roll").string();
       progress.progress(0.5, "roll");

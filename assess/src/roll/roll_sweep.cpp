@@ -219,8 +219,8 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
   // The case is read (and every problem reported) before any run; every rank does the same,
   // so a bad case stops them all alike before the collective below.
   std::vector<std::string> sets = req.sets;
-  if (req.duration > 0) sets.push_back("/roll/duration_s=" + num(req.duration));
-  sets.push_back("/solver/threads=1");
+  if (req.duration > 0) sets.push_back("+/roll/duration_s=" + num(req.duration));
+  sets.push_back("+/solver/threads=1");
   (void)loadRollCase(req.casePath, sets);
   const fs::path dir(req.outDir);
   if (req.tabulateOnly) {
@@ -253,10 +253,10 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
         r.omega = w;
         r.name = caseName(c, a, w);
         std::vector<std::string> s = sets;
-        s.push_back("/cargo/mode=\"" + cargoText(c) + "\"");
-        s.push_back("/wave/omega_rad_per_s=" + num(w));
-        s.push_back("/wave/amplitude_m=" + num(a));
-        if (req.criticalAmplitude && a == req.amplitudes.front()) s.push_back("/margins/critical_amplitude/enabled=true");
+        s.push_back("+/cargo/mode=\"" + cargoText(c) + "\"");
+        s.push_back("+/wave/omega_rad_per_s=" + num(w));
+        s.push_back("+/wave/amplitude_m=" + num(a));
+        if (req.criticalAmplitude && a == req.amplitudes.front()) s.push_back("+/margins/critical_amplitude/enabled=true");
         // Every rank reads every case, so that a case the parser rejects stops all of them
         // here, before the collective below.
         RollRequest q = loadRollCase(req.casePath, s);

@@ -36,7 +36,10 @@ core::MaterialSpec loadMaterialFile(const std::string& path);
 /// The material as a material-file object (docs/input-format.md, "Materials"): every field
 /// explicit, so that loadMaterialFile of it gives the same MaterialSpec back.
 nlohmann::json materialToJson(const core::MaterialSpec& m);
-/// Applies "POINTER=VALUE" edits (VALUE parsed as JSON, else taken as a string).
+/// Applies "POINTER=VALUE" edits (VALUE parsed as JSON, else taken as a string). The parent
+/// of POINTER must exist; "+POINTER=VALUE" first makes the objects on the way that are missing
+/// (the front ends' own overrides use it, so that a case without, say, a solver object takes
+/// --threads).
 void applySets(nlohmann::json& doc, const std::vector<std::string>& sets, const std::string& file);
 /// Parses a case document; relative material file references resolve against baseDir.
 CaseSpec parseCase(const nlohmann::json& doc, const std::string& file, const std::string& baseDir);
