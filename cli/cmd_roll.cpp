@@ -24,6 +24,11 @@ void defineRoll(CommandOptions& opts) {
       ("omega", po::value<double>()->value_name("W"), "wave frequency, rad/s (overrides /wave/omega_rad_per_s)")
       ("amplitude", po::value<double>()->value_name("A"), "wave amplitude, m (overrides /wave/amplitude_m)")
       ("duration", po::value<double>()->value_name("T"), "simulated time, s (overrides /roll/duration_s)")
+      ("prescribed-roll", po::value<double>()->value_name("DEG"),
+       "roll the hold harmonically at this amplitude (deg) and the --omega frequency instead of solving the roll "
+       "equation: the cargo's flow under a given roll (granular cargo; sets /roll/prescribed/amplitude_deg)")
+      ("growth", po::value<double>()->value_name("DEG"),
+       "with --prescribed-roll: the amplitude grows by DEG each period after the ramp (/roll/prescribed/growth_deg_per_period)")
       ("critical-amplitude", po::bool_switch(), "also find the critical wave amplitude at this frequency (M3)")
       ("threads", po::value<int>()->value_name("N"), "threads (overrides /solver/threads)")
       ("set", po::value<std::vector<std::string>>()->value_name("POINTER=VALUE")->composing(),
@@ -56,6 +61,11 @@ int runRoll(const po::variables_map& vm) {
   number("omega", "/wave/omega_rad_per_s", {NumberRule::Kind::Positive});
   number("amplitude", "/wave/amplitude_m", {NumberRule::Kind::NonNegative});
   number("duration", "/roll/duration_s", {NumberRule::Kind::Positive});
+  number("prescribed-roll", "/roll/prescribed/amplitude_deg", {NumberRule::Kind::Positive});
+  if (vm.count("growth")) {
+    if (!vm.count("prescribed-roll")) throw UsageError("--growth: needs --prescribed-roll");
+    number("growth", "/roll/prescribed/growth_deg_per_period", {NumberRule::Kind::NonNegative});
+  }
   int threads = 0;
   if (vm.count("threads")) threads = checkInteger("threads", vm["threads"].as<int>(), 1);
   if (threads > 0) args.sets.push_back("+/solver/threads=" + std::to_string(threads));
@@ -93,9 +103,15 @@ int runRoll(const po::variables_map& vm) {
   }
   const auto& s = r.series;
   const auto& x = r.response;
-  std::printf("roll: %s cargo, w = %g rad/s, A = %g m, %g s, %s\n",
-              req.cargo == assess::CargoMode::Granular ? "granular" : "frozen", req.wave.omega, req.wave.amplitude,
-              s.samples.empty() ? 0.0 : s.samples.back().t, args.casePath.c_str());
+  const auto& driven = req.run.prescribed;
+  if (driven.active())
+    std::printf("roll: prescribed, granular cargo, w = %g rad/s, amplitude %s deg (+%s deg per period), %g s, %s\n",
+                req.wave.omega, deg(driven.amplitude).c_str(), deg(driven.growthPerPeriod).c_str(),
+                s.samples.empty() ? 0.0 : s.samples.back().t, args.casePath.c_str());
+  else
+    std::printf("roll: %s cargo, w = %g rad/s, A = %g m, %g s, %s\n",
+                req.cargo == assess::CargoMode::Granular ? "granular" : "frozen", req.wave.omega, req.wave.amplitude,
+                s.samples.empty() ? 0.0 : s.samples.back().t, args.casePath.c_str());
   std::printf("vessel: displacement %.4g kg, draft %.4g m, KG %.4g m, GM %.4g m, w_n %.4g rad/s, limit %s deg (%s)\n",
               r.displacement, r.draft, r.kgTotal, r.gm, r.naturalFrequency, deg(r.limitAngle).c_str(),
               r.limitName.empty() ? "none" : r.limitName.c_str());
@@ -105,7 +121,9 @@ int runRoll(const po::variables_map& vm) {
   std::printf("frequencies (rad/s):");
   for (const auto& p : x.peaks) std::printf(" %.3f (%s deg)", p.omega, deg(p.amplitude).c_str());
   std::printf("\n");
-  if (s.capsized)
+  if (driven.active())
+    std::printf("capsize not simulated (the roll is prescribed)\n");
+  else if (s.capsized)
     std::printf("CAPSIZED at t = %.3f s (|phi| passed %s deg)\n", s.capsizeTime, deg(r.limitAngle).c_str());
   else
     std::printf("no capsize\n");
@@ -122,8 +140,10 @@ int runRoll(const po::variables_map& vm) {
       std::printf("cargo flow: none (%s; no half-cycle of %d moved the CoM %.3g mm across the hold)\n", held.c_str(),
                   f->halfCycles, f->threshold * 1e3);
   }
-  std::printf("M1 residual area %.4g m rad (required %.4g), margin %.3f; M2 min energy margin %.3f\n",
-              r.residual.residualArea, r.residual.requiredArea, r.residual.margin, s.minEnergyMargin);
+  char m2[64] = "none (no limit angle)";
+  if (std::isfinite(s.minEnergyMargin)) std::snprintf(m2, sizeof m2, "%.3f", s.minEnergyMargin);
+  std::printf("M1 residual area %.4g m rad (required %.4g), margin %.3f; M2 min energy margin %s\n",
+              r.residual.residualArea, r.residual.requiredArea, r.residual.margin, m2);
   if (r.critical) {
     if (r.critical->found)
       std::printf("M3 critical amplitude at %g rad/s: %.4g m (safe at %.4g m), %d runs\n", r.critical->omega,

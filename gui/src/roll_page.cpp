@@ -262,7 +262,12 @@ void RollPage::showResults() {
   QStringList status;
   auto cap = [&](const nlohmann::json& r, const QString& name) {
     if (!r.is_object()) return;
-    status << (r.value("capsized", false) ? tr("%1: CAPSIZED at %2 s").arg(name).arg(r.value("capsize_time_s", 0.0), 0, 'f', 1)
+    const auto c = r.find("capsized");  // null for a prescribed roll (docs/roll.md)
+    if (c == r.end() || !c->is_boolean()) {
+      status << tr("%1: capsize not simulated (prescribed roll)").arg(name);
+      return;
+    }
+    status << (c->get<bool>() ? tr("%1: CAPSIZED at %2 s").arg(name).arg(r.value("capsize_time_s", 0.0), 0, 'f', 1)
                                           : tr("%1: no capsize").arg(name));
   };
   cap(frozen, tr("frozen cargo"));

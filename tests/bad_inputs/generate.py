@@ -166,6 +166,12 @@ j("roll/negative_omega.json", roll(wave={"omega_rad_per_s": -4.0, "amplitude_m":
 j("roll/duration_1e12.json", roll(roll={"duration_s": 1e12}))
 j("roll/sample_interval_zero.json", roll(roll={"duration_s": 1.0, "sample_interval_s": 0}))
 j("roll/flow_shift_negative.json", roll(cargo={"mode": "granular"}, roll={"duration_s": 1.0, "flow_shift_diameters": -0.1}))
+j("roll/prescribed_frozen_cargo.json", roll(roll={"duration_s": 1.0, "prescribed": {"amplitude_deg": 20}}))
+j("roll/prescribed_amplitude_95.json", roll(cargo={"mode": "granular"}, roll={"duration_s": 1.0, "prescribed": {"amplitude_deg": 95}}))
+j("roll/prescribed_growth_past_90.json",
+  roll(cargo={"mode": "granular"}, roll={"duration_s": 50.0, "prescribed": {"amplitude_deg": 40, "growth_deg_per_period": 10}}))
+j("roll/prescribed_with_initial_heel.json",
+  roll(cargo={"mode": "granular"}, roll={"duration_s": 1.0, "initial_heel_deg": 5, "prescribed": {"amplitude_deg": 20}}))
 j("roll/particles_larger_than_hold.json",
   roll(cargo={"mode": "granular"}, particles={"size": {"d_min_m": 0.5, "d_max_m": 0.6}}))
 j("roll/time_step_above_stability.json", roll(cargo={"mode": "granular"}, solver={"time_step_s": 0.05}))

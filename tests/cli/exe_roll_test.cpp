@@ -108,6 +108,38 @@ TEST(ExeRoll, SmallGranularRun) {
   EXPECT_NE(r.out.find("cargo flow: "), std::string::npos) << r.out;
 }
 
+// --prescribed-roll drives the hold (docs/roll.md, "Prescribed roll"): at 4 rad/s, 20 deg after
+// a ramp of one period (1.571 s) and 1 deg more per period, the largest roll is the law's at its
+// last crest before 2 s, t = (pi/2 + 2 pi)/4 = 1.963 s: 20 + (1.963 - 1.571)/1.571 = 20.25 deg
+// (the 0.01 s samples lie within 0.01 deg of it). The case has no solver object: --threads
+// makes one. Capsize is not asked (null), the wave is not used (a warning).
+TEST(ExeRoll, PrescribedRollDrivesTheHold) {
+  Sandbox s;
+  s.write("vessel.json", kTinyVessel);
+  s.write("case.json", kTinyCase);
+  const Outcome r =
+      s.run({"roll", "case.json", "--out", "out", "--prescribed-roll", "20", "--growth", "1", "--duration", "2", "--threads", "1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(s.dir() / "out/result.json"));
+  EXPECT_EQ(j["motion"], "prescribed");
+  EXPECT_TRUE(j["capsized"].is_null());
+  EXPECT_TRUE(j["amplitude_m"].is_null());
+  EXPECT_EQ(j["prescribed_roll"]["amplitude_deg"].get<double>(), 20.0);
+  EXPECT_EQ(j["prescribed_roll"]["growth_deg_per_period"].get<double>(), 1.0);
+  EXPECT_NEAR(j["max_abs_roll_deg"].get<double>(), 20.25, 0.02);
+  EXPECT_LT(j["energy_residual_fraction"].get<double>(), 0.01);
+  EXPECT_TRUE(j["cargo_flow"].is_object());
+  EXPECT_NE(r.out.find("roll: prescribed, granular cargo, w = 4 rad/s, amplitude 20.00 deg (+1.00 deg per period)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("capsize not simulated (the roll is prescribed)"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("wave.amplitude_m (0.01 m) is not used: the roll is prescribed"), std::string::npos) << r.err;
+  // --growth alone is a usage error.
+  const Outcome u = s.run({"roll", "case.json", "--out", "o2", "--growth", "1"});
+  EXPECT_EQ(u.code, 2);
+  EXPECT_EQ(u.firstErr(), "bulkshift: error: --growth: needs --prescribed-roll");
+}
+
 TEST(ExeRoll, UsageAndInputErrors) {
   Sandbox s;
   struct Case {

@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "bulkshift/assess/roll.hpp"
+#include "small_hold.hpp"
 
 using namespace bulkshift;
 using namespace bulkshift::assess;
@@ -28,36 +29,6 @@ const double kGM = kT / 2.0 + kBM - kKG;
 double wallSidedGz(double phi) {
   const double t = std::tan(phi);
   return std::sin(phi) * (kGM + 0.5 * kBM * t * t);
-}
-
-core::WorldSpec holdWorld(double friction, double rolling) {
-  core::WorldSpec w = core::defaultWorldSpec();
-  core::MaterialSpec m;
-  m.youngsModulus = 1e6;
-  m.restitution = 0.5;
-  m.frictionStatic = m.frictionDynamic = friction;
-  m.rollingFriction = rolling;
-  w.materials = {m, m};
-  w.particles.size.dMin = 4.5e-3;
-  w.particles.size.dMax = 5.5e-3;
-  core::Polyline hold;
-  hold.points = {{-0.06, 0.01}, {0.06, 0.01}, {0.06, 0.09}, {-0.06, 0.09}};
-  hold.closed = true;
-  hold.name = "hold";
-  w.container.walls = {hold};
-  w.container.interior = hold.points;
-  w.container.pivot = {0.0, kT};  // O
-  w.container.wallMaterial = 1;
-  w.gravity = {0.0, -kG};
-  w.solver.threads = 1;
-  return w;
-}
-
-core::PackingSpec fill() {
-  core::PackingSpec p;
-  p.fillHeight = 0.03;
-  p.seed = 7;
-  return p;
 }
 
 /// The barge: total restoring Delta g GZ (wall-sided), with the cargo's weight moment
@@ -84,7 +55,7 @@ TEST(RollCoupled, ImmovableGranularCargoGivesTheFrozenRoll) {
   NullProgress np;
   CancelToken cancel;
   GranularCargo g;
-  g.fill(holdWorld(5.0, 1.0), fill(), 0.5 * kDelta, kL, np, cancel);
+  g.fill(validation::smallHoldWorld(5.0, 1.0), validation::smallHoldFill(), 0.5 * kDelta, kL, np, cancel);
   const RigidCargo rigid = g.rigidEquivalent();
   ASSERT_NEAR(rigid.mass, 0.5 * kDelta, 1e-9 * kDelta);
   const HullRoll hull = barge(rigid, 0.02);
@@ -124,7 +95,7 @@ TEST(RollCoupled, EnergyIsConservedWithoutDampingAndWaves) {
   NullProgress np;
   CancelToken cancel;
   GranularCargo g;
-  g.fill(holdWorld(0.3, 0.0), fill(), 0.5 * kDelta, kL, np, cancel);
+  g.fill(validation::smallHoldWorld(0.3, 0.0), validation::smallHoldFill(), 0.5 * kDelta, kL, np, cancel);
   const RigidCargo rigid = g.rigidEquivalent();
   const HullRoll hull = barge(rigid, 0.0);
   RollRunSettings set;

@@ -64,7 +64,7 @@ void readRoll(const Reporter& rep, const json* node, RollRequest& q) {
                  {"axis", "limit", "limit_deg", "added_inertia_kg_m2", "linear_damping_n_m_s_per_rad", "damping_ratio",
                   "quadratic_damping_n_m_s2_per_rad2", "wave_slope_coefficient", "duration_s", "time_step_s",
                   "initial_heel_deg", "initial_rate_deg_per_s", "sample_interval_s", "steady_periods",
-                  "flow_shift_diameters", "stop_at_capsize"},
+                  "flow_shift_diameters", "stop_at_capsize", "prescribed"},
                  "a roll object");
   if (!r.ok()) return;
   if (const json* v = r.get("axis")) {
@@ -107,6 +107,26 @@ void readRoll(const Reporter& rep, const json* node, RollRequest& q) {
   r.number("steady_periods", q.steady.periods, Range::gt(0));
   r.number("flow_shift_diameters", q.flowShiftDiameters, Range::gt(0));
   r.boolean("stop_at_capsize", q.run.stopAtCapsize);
+  // A prescribed roll of the hold (docs/roll.md, "Prescribed roll").
+  if (const json* pv = r.get("prescribed")) {
+    ObjectReader p(rep, pv, r.pointer("prescribed"), {"amplitude_deg", "ramp_s", "growth_deg_per_period"},
+                   "a prescribed-roll object");
+    if (p.ok()) {
+      PrescribedRoll& d = q.run.prescribed;
+      if (!p.has("amplitude_deg")) rep.expected(p.pointer("amplitude_deg"), "a number in (0, 90) (deg)", nullptr);
+      else degrees(p, "amplitude_deg", d.amplitude, Range::between(0, false, 90, false));
+      std::optional<double> ramp;
+      if (p.number("ramp_s", ramp, Range::ge(0)) && ramp) q.prescribedRamp = ramp;
+      degrees(p, "growth_deg_per_period", d.growthPerPeriod, Range::ge(0));
+      // The law starts upright and at rest: an initial heel or rate other than 0 is refused.
+      if (q.run.phi0 != 0.0)
+        rep.expected(r.pointer("initial_heel_deg"), "0 or nothing (the roll is prescribed: it starts upright)",
+                     r.get("initial_heel_deg"));
+      if (q.run.rate0 != 0.0)
+        rep.expected(r.pointer("initial_rate_deg_per_s"), "0 or nothing (the roll is prescribed: it starts at rest)",
+                     r.get("initial_rate_deg_per_s"));
+    }
+  }
 }
 
 void readWave(const Reporter& rep, const json* node, RollRequest& q) {
@@ -307,6 +327,31 @@ RollRequest parseRollCase(const nlohmann::json& doc, const std::string& file, co
   } catch (const core::InputError& e) {
     diag.append(e.diagnostics());
   }
+  // A prescribed roll: what it needs of the rest of the case.
+  if (q.run.prescribed.active()) {
+    auto at = [&](const char* ptr) -> const json* {
+      const json::json_pointer jp(ptr);
+      return doc.contains(jp) ? &doc.at(jp) : nullptr;
+    };
+    if (q.cargo != CargoMode::Granular)
+      rep.expected("/cargo/mode", "\"granular\" (roll.prescribed drives a granular cargo; a frozen one has nothing to predict)",
+                   at("/cargo/mode"));
+    if (q.criticalAmplitude)
+      rep.expected("/margins/critical_amplitude/enabled", "false (the roll is prescribed: there is no capsize to search for)",
+                   at("/margins/critical_amplitude/enabled"));
+    if (!(q.wave.omega > 0.0)) {
+      rep.expected("/wave/omega_rad_per_s", "a frequency > 0 (the prescribed roll's, rad/s)", at("/wave/omega_rad_per_s"));
+    } else {
+      const PrescribedRoll& d = q.run.prescribed;
+      const double ramp = q.prescribedRamp.value_or(2.0 * kPi / q.wave.omega);
+      const double last = d.amplitude + d.growthPerPeriod * std::max(0.0, q.run.duration - ramp) * q.wave.omega / (2.0 * kPi);
+      if (!(last < 0.5 * kPi))
+        rep.expected(d.growthPerPeriod > 0 ? "/roll/prescribed/growth_deg_per_period" : "/roll/prescribed/amplitude_deg",
+                     "an amplitude below 90 deg at the end of the run (it reaches " + detail::formatNumber(last / kDegToRad) +
+                         " deg after " + detail::formatNumber(q.run.duration) + " s)",
+                     at(d.growthPerPeriod > 0 ? "/roll/prescribed/growth_deg_per_period" : "/roll/prescribed/amplitude_deg"));
+    }
+  }
   if (!frozenModelGiven) q.frozenModel = q.packing.fillHeight > 0.0 ? FrozenModel::Block : FrozenModel::Packing;
   if (q.frozenModel == FrozenModel::Block && !(q.packing.fillHeight > 0.0) && doc.contains("fill"))
     rep.expected("/fill/height_m", "a fill height (cargo.frozen_model \"block\" needs it)", nullptr);
@@ -353,6 +398,10 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
     progress.warning(w);
   };
   core::Diagnostics bad;
+  // A request built in code (a front end setting the cargo after the parse) gets the parse's check.
+  if (req.run.prescribed.active() && req.cargo != CargoMode::Granular)
+    bad.error(detail::locate(req.caseFile, "/roll/prescribed"), "expected a granular cargo (a prescribed roll drives the grains; "
+                                                               "a frozen cargo has nothing to predict)");
   if (req.wave.amplitude > 0.0 && !(req.wave.omega > 0.0))
     bad.error(detail::locate(req.caseFile, "/wave/omega_rad_per_s"), "expected a wave frequency > 0 (an amplitude is given)");
   if (bad.hasErrors()) throw core::InputError(bad);
@@ -513,6 +562,13 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
 
   RollRunSettings set = req.run;
   set.limitAngle = res.limitAngle;
+  if (set.prescribed.active()) {  // the hold is driven: no capsize (the limit still serves M1)
+    set.prescribed.omega = wave.omega;
+    set.prescribed.rampTime = req.prescribedRamp.value_or(2.0 * kPi / wave.omega);
+    set.limitAngle = 0.0;
+    if (wave.amplitude > 0.0)
+      warn("wave.amplitude_m (" + detail::formatNumber(wave.amplitude) + " m) is not used: the roll is prescribed");
+  }
   GranularCargo* gp = req.cargo == CargoMode::Granular ? &gran : nullptr;
   // The settled packing, for the critical-amplitude runs (each starts from it).
   const core::State packed = req.criticalAmplitude && gp ? gran.state : core::State{};

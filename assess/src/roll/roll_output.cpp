@@ -32,15 +32,27 @@ nlohmann::json RollResult::toJson() const {
   j["cargo"] = cargoName(q.cargo);
   j["frozen_model"] = q.cargo == CargoMode::Frozen ? json(q.frozenModel == FrozenModel::Block ? "block" : "packing") : json(nullptr);
   j["axis"] = q.axis == RollAxis::FixedAxis ? "fixed" : "free_floating";
+  const PrescribedRoll& pr = q.run.prescribed;
+  const bool driven = pr.active();
+  j["motion"] = driven ? "prescribed" : "coupled";
   j["omega_rad_per_s"] = q.wave.omega;
-  j["amplitude_m"] = q.wave.amplitude;
+  j["amplitude_m"] = driven ? json(nullptr) : json(q.wave.amplitude);  // the wave's; a prescribed roll uses none
+  if (driven)
+    j["prescribed_roll"] = {
+        {"law", "phi = Phi(t) sin(w t); Phi rises from 0 to amplitude_deg over ramp_s (3u^2 - 2u^3), then by "
+                "growth_deg_per_period each period"},
+        {"amplitude_deg", deg(pr.amplitude)},
+        {"ramp_s", q.prescribedRamp.value_or(2.0 * core::kPi / q.wave.omega)},
+        {"growth_deg_per_period", deg(pr.growthPerPeriod)}};
+  else
+    j["prescribed_roll"] = nullptr;
   j["duration_s"] = s.samples.empty() ? 0.0 : s.samples.back().t;
   // The headline figures.
   j["max_abs_roll_deg"] = deg(s.maxAbsRoll);
   j["mean_roll_amplitude_deg"] = deg(rr.meanAmplitude);
   j["roll_bias_deg"] = deg(rr.bias);
   j["window_peak_deg"] = deg(rr.windowPeak);
-  j["capsized"] = s.capsized;
+  j["capsized"] = driven ? json(nullptr) : json(s.capsized);  // a driven hold cannot capsize: not asked
   j["capsize_time_s"] = s.capsized ? json(s.capsizeTime) : json(nullptr);
   j["capsize_angle_deg"] = s.capsized ? deg(s.capsizeAngle) : json(nullptr);
   json f = json::array(), fa = json::array();
@@ -183,8 +195,13 @@ void writeRollOutputs(const RollResult& r, const std::string& dir) {
   {
     svg::LinePlot p;
     char t[256];
-    std::snprintf(t, sizeof t, "Roll, %s cargo, w = %.3g rad/s, A = %.3g m%s", cargoName(r.request.cargo).c_str(),
-                  r.request.wave.omega, r.request.wave.amplitude, s.capsized ? " (capsized)" : "");
+    if (r.request.run.prescribed.active())
+      std::snprintf(t, sizeof t, "Prescribed roll, %s cargo, w = %.3g rad/s, amplitude %.3g deg%s",
+                    cargoName(r.request.cargo).c_str(), r.request.wave.omega, r.request.run.prescribed.amplitude * kRadToDeg,
+                    r.request.run.prescribed.growthPerPeriod > 0 ? " (growing)" : "");
+    else
+      std::snprintf(t, sizeof t, "Roll, %s cargo, w = %.3g rad/s, A = %.3g m%s", cargoName(r.request.cargo).c_str(),
+                    r.request.wave.omega, r.request.wave.amplitude, s.capsized ? " (capsized)" : "");
     p.title = t;
     p.xLabel = "time (s)";
     p.yLabel = "roll angle (deg)";

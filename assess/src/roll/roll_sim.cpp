@@ -31,6 +31,30 @@ double Excitation::moment(double t) const {
   return ramp * momentAmplitude() * std::cos(omega * t + phase);
 }
 
+void PrescribedRoll::envelope(double t, double& e, double& e1, double& e2) const {
+  e = amplitude;
+  e1 = e2 = 0.0;
+  if (rampTime > 0.0 && t < rampTime) {
+    const double u = std::max(0.0, t / rampTime);
+    e = amplitude * u * u * (3.0 - 2.0 * u);
+    e1 = amplitude * 6.0 * u * (1.0 - u) / rampTime;
+    e2 = amplitude * (6.0 - 12.0 * u) / (rampTime * rampTime);
+  } else if (growthPerPeriod > 0.0) {
+    const double rate = growthPerPeriod * omega / (2.0 * kPi);  // rad/s
+    e += rate * (t - std::max(rampTime, 0.0));
+    e1 = rate;
+  }
+}
+
+void PrescribedRoll::at(double t, double& phi, double& rate, double& accel) const {
+  double e, e1, e2;
+  envelope(t, e, e1, e2);
+  const double s = std::sin(omega * t), c = std::cos(omega * t);
+  phi = e * s;
+  rate = e1 * s + e * omega * c;
+  accel = e2 * s + 2.0 * e1 * omega * c - e * omega * omega * s;
+}
+
 double RigidCargo::weightMoment(double phi, double g) const {
   // Weight (0, -m g) at the heeled CoM R(phi) c: moment = x * (-m g).
   const double x = std::cos(phi) * com.x() - std::sin(phi) * com.y();
@@ -178,6 +202,10 @@ double movingFraction(const GranularCargo& g) {
 RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const RigidCargo& frozenIn, GranularCargo* granular,
                         const RollRunSettings& set, ProgressSink& progress, const CancelToken& cancel, double g) {
   if (!hull.restoring) throw std::invalid_argument("simulateRoll: no restoring moment");
+  // A prescribed roll drives the hold; the hull equation is not solved.
+  const PrescribedRoll& drive = set.prescribed;
+  const bool driven = drive.active();
+  if (driven && !granular) throw std::invalid_argument("simulateRoll: a prescribed roll needs the granular cargo");
   RollSeries out;
   out.granular = granular != nullptr;
   RollCheckpoint* const ckpt = set.checkpoint;
@@ -210,7 +238,7 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
   const PotentialTable vHull(hull.restoring, tableRange, 0.25 * kDegToRad);
   auto cargoMomentFrozen = [&](double p) { return cargo.weightMoment(p, g); };
 
-  const double limit = set.limitAngle;
+  const double limit = driven ? 0.0 : set.limitAngle;
   auto energyMargin = [&](double phi, double rate, const Vec2& comNow) -> double {
     if (!(limit > 0.0)) return kNaN;
     // V_eff about the current cargo configuration: hull + cargo weight at its CoM now.
@@ -227,6 +255,8 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
 
   // State.
   double t = 0.0, phi = set.phi0, w = set.rate0;
+  double aDrive = 0.0;
+  if (driven) drive.at(0.0, phi, w, aDrive);
   DemEnergy e0;
   double cargoMoment = 0.0;
   ContainerPose pose;
@@ -268,13 +298,18 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
     cargoMoment = cargoMomentFrozen(phi);
   }
   auto damping = [&](double rate) { return -hull.b1 * rate - hull.b2 * rate * std::abs(rate); };
-  double mWave = wave.moment(t), mDamp = damping(w), mRest = hull.restoring(phi);
-  double a = resuming ? 0.0 : (mWave + mDamp - mRest + cargoMoment) / itHull;
+  // Driven: the drive's moment on the cargo (-M_cargo) stands in the wave's place, and no
+  // damping or restoring moment acts (the hull's dynamics are not solved).
+  double mWave = driven ? -cargoMoment : wave.moment(t), mDamp = driven ? 0.0 : damping(w),
+         mRest = driven ? 0.0 : hull.restoring(phi);
+  double a = resuming ? 0.0 : driven ? aDrive : (mWave + mDamp - mRest + cargoMoment) / itHull;
 
   const double hullE0 = 0.5 * itHull * w * w + vHull(phi) + (granular ? 0.0 : cargo.potential(phi, g));
   double waveWork = 0.0, waveGross = 0.0, dampDiss = 0.0, couplingWork = 0.0;
-  // Energy above upright rest at the start (hull and cargo as one rigid body).
-  const double input0 = std::abs(0.5 * itAll * w * w + vHull(phi) - vHull(0.0) + cargo.potential(phi, g));
+  // Energy above upright rest at the start (hull and cargo as one rigid body); driven: the
+  // ledger counts from the start, everything after it comes through the drive.
+  const double input0 =
+      driven ? 0.0 : std::abs(0.5 * itAll * w * w + vHull(phi) - vHull(0.0) + cargo.potential(phi, g));
   out.energyInput = input0;
   out.minEnergyMargin = limit > 0 ? std::numeric_limits<double>::infinity() : kNaN;
   std::uint64_t first = 1;  // the first step to do
@@ -300,7 +335,7 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
     r.restoringMoment = mRest;
     r.cargoMoment = cargoMoment;
     const double hullE = 0.5 * itHull * w * w + vHull(phi) + (granular ? 0.0 : cargo.potential(phi, g));
-    r.hullEnergy = hullE - hullE0;
+    r.hullEnergy = driven ? 0.0 : hullE - hullE0;
     r.waveWork = waveWork;
     r.dampingDissipation = dampDiss;
     if (granular) {
@@ -373,10 +408,11 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
   const std::uint64_t reportEvery = std::max<std::uint64_t>(1, std::min<std::uint64_t>(sampleEvery * 10, 20000));
   if (!resuming) out.maxAbsRoll = std::abs(phi);
   for (std::uint64_t n = first; n <= nSteps; ++n) {
-    const double wHalf = w + 0.5 * dt * a;
-    const double phi1 = phi + dt * wHalf;
-    const double wPred = wHalf + 0.5 * dt * a;
     const double t1 = static_cast<double>(n) * dt;
+    const double wHalf = w + 0.5 * dt * a;
+    double phi1 = phi + dt * wHalf;
+    double wPred = wHalf + 0.5 * dt * a;
+    if (driven) drive.at(t1, phi1, wPred, aDrive);  // the hold's pose and rate, exact
     double cm1;
     if (granular) {
       in.pose.angle = phi1;
@@ -386,9 +422,19 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
     } else {
       cm1 = cargoMomentFrozen(phi1);
     }
-    const double mw1 = wave.moment(t1), md1 = damping(wPred), mr1 = hull.restoring(phi1);
-    const double a1 = (mw1 + md1 - mr1 + cm1) / itHull;
-    const double w1 = wHalf + 0.5 * dt * a1;
+    double mw1, md1, mr1, a1, w1;
+    if (driven) {
+      mw1 = -cm1;
+      md1 = mr1 = 0.0;
+      a1 = aDrive;
+      w1 = wPred;
+    } else {
+      mw1 = wave.moment(t1);
+      md1 = damping(wPred);
+      mr1 = hull.restoring(phi1);
+      a1 = (mw1 + md1 - mr1 + cm1) / itHull;
+      w1 = wHalf + 0.5 * dt * a1;
+    }
     // Ledger (trapezoid with the hull's own rates).
     const double pw0 = mWave * w, pw1 = mw1 * w1;
     waveWork += 0.5 * dt * (pw0 + pw1);
@@ -438,7 +484,7 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
         capture(c);
         set.autosave(c);
       }
-      progress.progress(t / set.duration, granular ? "roll (granular)" : "roll (frozen)");
+      progress.progress(t / set.duration, driven ? "roll (prescribed)" : granular ? "roll (granular)" : "roll (frozen)");
     }
   }
   if (observer) {  // the last state, whatever the throttle

@@ -221,7 +221,12 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
   std::vector<std::string> sets = req.sets;
   if (req.duration > 0) sets.push_back("+/roll/duration_s=" + num(req.duration));
   sets.push_back("+/solver/threads=1");
-  (void)loadRollCase(req.casePath, sets);
+  if (loadRollCase(req.casePath, sets).run.prescribed.active()) {
+    core::Diagnostics d;
+    d.error(req.casePath + ": /roll/prescribed",
+            "expected nothing (a sweep varies the wave; run a prescribed roll with bulkshift roll), got a prescribed roll");
+    throw core::InputError(d);
+  }
   const fs::path dir(req.outDir);
   if (req.tabulateOnly) {
     std::error_code ec;

@@ -152,8 +152,31 @@ struct RollObserver {
   virtual void frame(double /*phi*/, const RollFrame&) {}
 };
 
+/// A prescribed roll of the hold, as on a motion platform (docs/roll.md, "Prescribed roll"):
+///
+///   phi(t) = Phi(t) sin(w t),   Phi(t) = amplitude s(t / rampTime) + growthPerPeriod w max(0, t - rampTime) / (2 pi),
+///
+/// s(u) = 3u^2 - 2u^3 on [0, 1] (1 after), so that the roll starts from rest and phi' stays
+/// continuous. The hull equation is not solved: the cargo is driven, and what it does (its
+/// flow per half-cycle, its moment on the hull) is the result. Granular cargo only.
+struct PrescribedRoll {
+  double omega = 0.0;            ///< rad/s
+  double amplitude = 0.0;        ///< rad, after the ramp (> 0: the roll is prescribed)
+  double rampTime = 0.0;         ///< s (0: the full amplitude from t = 0)
+  double growthPerPeriod = 0.0;  ///< rad added to the amplitude per period 2 pi / w after the ramp
+  bool active() const { return amplitude > 0.0; }
+  /// Phi and its first two time derivatives at t.
+  void envelope(double t, double& e, double& e1, double& e2) const;
+  /// phi, phi' and phi'' at t (exact).
+  void at(double t, double& phi, double& rate, double& accel) const;
+};
+
 /// Run settings.
 struct RollRunSettings {
+  /// Active: the hold follows this roll; the wave, the damping and the hull's restoring
+  /// moment are not used (wave_moment in the series is then the drive's moment on the cargo,
+  /// -M_cargo, and wave_work its work).
+  PrescribedRoll prescribed;
   double duration = 50.0;        ///< s
   double timeStep = 0.0;         ///< s, frozen mode; 0: min(wave, natural period) / 2000. Granular: the DEM step
   double phi0 = 0.0;             ///< rad, initial heel
@@ -380,6 +403,9 @@ struct RollRequest {
   /// A half-cycle of roll flows when the cargo CoM moves at least this many mean grain
   /// diameters across the hold over it (granular cargo; roll.flow_shift_diameters).
   double flowShiftDiameters = 0.1;
+  /// roll.prescribed.ramp_s, s (run.prescribed.rampTime is set from it at the run; absent:
+  /// one period of the wave frequency).
+  std::optional<double> prescribedRamp;
   double lengthScale = 1.0;             ///< Froude scale of a model for M1 (full scale 1)
   bool criticalAmplitude = false;       ///< run M3 at the wave frequency
   CriticalAmplitudeSpec critical;
