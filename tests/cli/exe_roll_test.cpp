@@ -134,6 +134,13 @@ TEST(ExeRoll, PrescribedRollDrivesTheHold) {
       << r.out;
   EXPECT_NE(r.out.find("capsize not simulated (the roll is prescribed)"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("wave.amplitude_m (0.01 m) is not used: the roll is prescribed"), std::string::npos) << r.err;
+  // A sweep varies the wave: a prescribed roll there is refused, before anything runs.
+  const Outcome sw = s.run({"sweep", "case.json", "--omega", "4", "--amplitude", "0.01", "--cargo", "granular", "--out", "sw",
+                            "--set", "+/roll/prescribed/amplitude_deg=20"});
+  EXPECT_EQ(sw.code, 2);
+  EXPECT_EQ(sw.firstErr(), "bulkshift: error: case.json: /roll/prescribed: expected nothing (a sweep varies the wave; run a "
+                           "prescribed roll with bulkshift roll), got a prescribed roll");
+  EXPECT_FALSE(fs::exists(s.dir() / "sw"));
   // --growth alone is a usage error.
   const Outcome u = s.run({"roll", "case.json", "--out", "o2", "--growth", "1"});
   EXPECT_EQ(u.code, 2);
