@@ -146,6 +146,30 @@ TEST(ExeAssess, JsonOnlyWritesNoHtml) {
     }
 }
 
+// A roll case that prescribes the roll (docs/roll.md, "Prescribed roll") has no hull response:
+// the condition's margins cannot come from it. Refused before the roll runs, naming the field
+// (after the progress line of the facts stage), with no report written.
+TEST(ExeAssess, APrescribedRollCaseIsRefused) {
+  Sandbox s;
+  nlohmann::json roll = nlohmann::json::parse(slurp(kSource + "/examples/paper-barge/roll.json"));
+  roll["vessel"] = kSource + "/examples/paper-barge/vessel.json";
+  roll["material"] = kSource + "/examples/materials/default.json";
+  roll["cargo"] = {{"mode", "granular"}};
+  roll["roll"]["prescribed"] = {{"amplitude_deg", 20}};
+  s.write("prescribed.json", roll.dump());
+  nlohmann::json cond = nlohmann::json::parse(slurp(kSource + "/examples/conditions/paper-barge.json"));
+  cond["ship"]["vessel"] = kSource + "/examples/paper-barge/vessel.json";
+  cond["simulations"]["roll_case"] = "prescribed.json";
+  s.write("condition.json", cond.dump());
+  const Outcome r = s.run({"assess", "condition.json", "--out", "o", "--simulate", "roll"});
+  EXPECT_EQ(r.code, 2) << r.err << r.out;
+  EXPECT_NE(r.err.find("\nbulkshift: error: condition.json: /simulations/roll_case: expected a coupled roll case, got "),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("prescribes the roll (roll.prescribed)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "o" / "report.json"));
+}
+
 TEST(ExeAssess, SimulatedRollReplacesTheManualMargins) {
   Sandbox s;
   // The seed barge's roll case is a frozen block cargo: a fraction of a second.

@@ -633,6 +633,14 @@ AssessmentResult runAssessment(const AssessmentRequest& req, ProgressSink& progr
       }
       if (req.threads > 0) sets.push_back("+/solver/threads=" + std::to_string(req.threads));
       RollRequest rr = loadRollCase(c.simulate.rollCase, sets);
+      if (rr.run.prescribed.active()) {  // the margins need the hull's own roll
+        core::Diagnostics dg;
+        dg.error(detail::locate(c.source, "/simulations/roll_case"),
+                 "expected a coupled roll case, got " + c.simulate.rollCase +
+                     ", which prescribes the roll (roll.prescribed): the condition's roll, shift heel and capsize margins "
+                     "need the hull's response");
+        throw core::InputError(dg);
+      }
       if (!req.outDir.empty()) rr.outDir = (out / "roll").string();
       progress.progress(0.5, "roll");
       const RollResult rol = runRoll(rr, progress, cancel);
