@@ -39,6 +39,8 @@ def from_series(path):
 series = []  # (label, colour, points)
 for name, label, colour in [("pr_w1.5", "prescribed, 1.5 rad/s", "#1f77b4"), ("pr_w3.0", "prescribed, 3.0 rad/s", "#2ca02c"),
                             ("pr_w4.5", "prescribed, 4.5 rad/s", "#d62728"),
+                            ("pr_w4.5_seed2", "prescribed, 4.5 rad/s, pour seed 2", "#e377c2"),
+                            ("pr_w4.5_O0.061", "prescribed, 4.5 rad/s, axis 0.061 m", "#8c564b"),
                             ("pr_w4.5_O0.22", "prescribed, 4.5 rad/s, axis 0.22 m", "#9467bd")]:
     p = os.path.join(HERE, "cases", name, "half_cycles.csv")
     if os.path.exists(p):
