@@ -343,13 +343,14 @@ RollRequest parseRollCase(const nlohmann::json& doc, const std::string& file, co
       rep.expected("/wave/omega_rad_per_s", "a frequency > 0 (the prescribed roll's, rad/s)", at("/wave/omega_rad_per_s"));
     } else {
       const PrescribedRoll& d = q.run.prescribed;
-      const double ramp = q.prescribedRamp.value_or(2.0 * kPi / q.wave.omega);
+      const double ramp = q.prescribedRampTime();
       const double last = d.amplitude + d.growthPerPeriod * std::max(0.0, q.run.duration - ramp) * q.wave.omega / (2.0 * kPi);
+      const char* culprit = d.growthPerPeriod > 0 ? "/roll/prescribed/growth_deg_per_period" : "/roll/prescribed/amplitude_deg";
       if (!(last < 0.5 * kPi))
-        rep.expected(d.growthPerPeriod > 0 ? "/roll/prescribed/growth_deg_per_period" : "/roll/prescribed/amplitude_deg",
+        rep.expected(culprit,
                      "an amplitude below 90 deg at the end of the run (it reaches " + detail::formatNumber(last / kDegToRad) +
                          " deg after " + detail::formatNumber(q.run.duration) + " s)",
-                     at(d.growthPerPeriod > 0 ? "/roll/prescribed/growth_deg_per_period" : "/roll/prescribed/amplitude_deg"));
+                     at(culprit));
     }
   }
   if (!frozenModelGiven) q.frozenModel = q.packing.fillHeight > 0.0 ? FrozenModel::Block : FrozenModel::Packing;
@@ -564,7 +565,7 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
   set.limitAngle = res.limitAngle;
   if (set.prescribed.active()) {  // the hold is driven: no capsize (the limit still serves M1)
     set.prescribed.omega = wave.omega;
-    set.prescribed.rampTime = req.prescribedRamp.value_or(2.0 * kPi / wave.omega);
+    set.prescribed.rampTime = req.prescribedRampTime();
     set.limitAngle = 0.0;
     if (wave.amplitude > 0.0)
       warn("wave.amplitude_m (" + detail::formatNumber(wave.amplitude) + " m) is not used: the roll is prescribed");

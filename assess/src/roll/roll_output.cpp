@@ -42,7 +42,7 @@ nlohmann::json RollResult::toJson() const {
         {"law", "phi = Phi(t) sin(w t); Phi rises from 0 to amplitude_deg over ramp_s (3u^2 - 2u^3), then by "
                 "growth_deg_per_period each period"},
         {"amplitude_deg", deg(pr.amplitude)},
-        {"ramp_s", q.prescribedRamp.value_or(2.0 * core::kPi / q.wave.omega)},
+        {"ramp_s", q.prescribedRampTime()},
         {"growth_deg_per_period", deg(pr.growthPerPeriod)}};
   else
     j["prescribed_roll"] = nullptr;

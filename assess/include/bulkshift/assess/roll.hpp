@@ -406,6 +406,9 @@ struct RollRequest {
   /// roll.prescribed.ramp_s, s (run.prescribed.rampTime is set from it at the run; absent:
   /// one period of the wave frequency).
   std::optional<double> prescribedRamp;
+  /// The prescribed roll's ramp, s: roll.prescribed.ramp_s, else one period of the wave
+  /// frequency (the one rule the reader, the run and the result share).
+  double prescribedRampTime() const { return prescribedRamp.value_or(2.0 * core::kPi / wave.omega); }
   double lengthScale = 1.0;             ///< Froude scale of a model for M1 (full scale 1)
   bool criticalAmplitude = false;       ///< run M3 at the wave frequency
   CriticalAmplitudeSpec critical;
