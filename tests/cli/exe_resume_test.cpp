@@ -373,6 +373,44 @@ TEST(ExeResume, RollInterruptedAndResumedIsBitIdentical) {
   expectSameOutputs(s.dir() / "ref", s.dir() / "c");
 }
 
+TEST(ExeResume, PrescribedRollResumesBitIdentical) {
+  // The prescribed roll (roll.prescribed) keeps no hull state of its own: the hold's angle,
+  // rate and acceleration come from the law at the checkpoint's time. 8 deg with a ramp of
+  // 0.3 s, then growing 4 deg per period, over the 1 s of the tiny case; SIGTERM at the 12th
+  // progress report (one per 0.05 s simulated: t = 0.6 s, in the growth) of a run on 2
+  // threads, resumed on 1 (result.json records the threads of the run that finished it).
+  Sandbox s;
+  s.write("vessel.json", kTinyVessel);
+  s.write("case.json", kTinyCase);
+  const std::vector<std::string> driven{"--prescribed-roll", "8", "--growth", "4", "--set", "+/roll/prescribed/ramp_s=0.3"};
+  const Outcome ref = s.run(rollArgs("ref", driven));
+  ASSERT_EQ(ref.code, 0) << ref.err;
+  std::printf("uninterrupted: %.1f s\n", ref.seconds);
+  auto more = [&](std::vector<std::string> extra) {
+    auto a = driven;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  const Outcome a = s.run(rollArgs("a", more({"--threads", "2"})), signalAt("roll (prescribed)#12", "TERM"));
+  ASSERT_EQ(a.code, 130) << a.err;
+  ASSERT_TRUE(fs::exists(s.dir() / "a/resume.bin")) << a.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "a/result.json"));
+  // Refused: the same case solving eq. (2) instead, and another growth.
+  const Outcome coupled = s.run(rollArgs("a", {"--resume"}));
+  EXPECT_EQ(coupled.code, 2) << coupled.err;
+  EXPECT_NE(coupled.err.find("a/resume.bin: the checkpoint is of a different case"), std::string::npos) << coupled.err;
+  const Outcome growth =
+      s.run(rollArgs("a", {"--prescribed-roll", "8", "--growth", "3", "--set", "+/roll/prescribed/ramp_s=0.3", "--resume"}));
+  EXPECT_EQ(growth.code, 2) << growth.err;
+  EXPECT_NE(growth.err.find("different case"), std::string::npos) << growth.err;
+  const Outcome a2 = s.run(rollArgs("a", more({"--resume"})));
+  ASSERT_EQ(a2.code, 0) << a2.err;
+  expectSameOutputs(s.dir() / "ref", s.dir() / "a");
+  const auto j = nlohmann::json::parse(slurp(s.dir() / "a/result.json"));
+  EXPECT_EQ(j["motion"], "prescribed");
+  EXPECT_TRUE(j["capsized"].is_null());
+}
+
 TEST(ExeResume, KillDashNineNeverLeavesAResultThatLooksComplete) {
   Sandbox s;
   s.write("vessel.json", kTinyVessel);
