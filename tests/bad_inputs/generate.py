@@ -184,6 +184,14 @@ j("roll/granular_fill_mass_huge.json", roll(cargo={"mode": "granular"}, fill={"m
 with open(os.path.join(HERE, "..", "..", "examples", "conditions", "default.json")) as f:
     base_condition = json.load(f)
 base_condition["ship"]["vessel"] = "../../../examples/vessels/handysize-bulk-carrier.json"
+# Paths in the example are relative to examples/conditions/; the entries live in
+# tests/bad_inputs/condition/, so each declared tilt case is re-pointed there.
+for hold in base_condition.get("holds", []):
+    dem = hold.get("cargo", {}).get("dem", {})
+    if "tilt_case" in dem:
+        dem["tilt_case"] = os.path.relpath(
+            os.path.normpath(os.path.join(HERE, "..", "..", "examples", "conditions", dem["tilt_case"])),
+            os.path.join(HERE, "condition"))
 
 def condition(edit):
     c = json.loads(json.dumps(base_condition))
