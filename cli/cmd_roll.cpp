@@ -136,9 +136,11 @@ int runRoll(const po::variables_map& vm) {
                   "the most %.3g mm at %s deg)\n",
                   deg(*f->onsetRoll).c_str(), held.c_str(), f->flowing, f->halfCycles, f->threshold * 1e3,
                   f->largestShift * 1e3, deg(f->largestShiftPeak).c_str());
+    else if (f->halfCycles == 0)
+      std::printf("cargo flow: not judged (the run holds no complete half-cycle of the roll)\n");
     else
-      std::printf("cargo flow: none (%s; no half-cycle of %d moved the CoM %.3g mm across the hold)\n", held.c_str(),
-                  f->halfCycles, f->threshold * 1e3);
+      std::printf("cargo flow: none (%s; none of the %d half-cycles moved the CoM %.3g mm across the hold)\n",
+                  held.c_str(), f->halfCycles, f->threshold * 1e3);
   }
   char m2[64] = "none (no limit angle)";
   if (std::isfinite(s.minEnergyMargin)) std::snprintf(m2, sizeof m2, "%.3f", s.minEnergyMargin);

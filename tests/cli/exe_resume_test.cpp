@@ -386,6 +386,10 @@ TEST(ExeResume, PrescribedRollResumesBitIdentical) {
   const Outcome ref = s.run(rollArgs("ref", driven));
   ASSERT_EQ(ref.code, 0) << ref.err;
   std::printf("uninterrupted: %.1f s\n", ref.seconds);
+  // 1 s at 4 rad/s crosses upright once (t = 0.785 s); a half-cycle runs from one crossing to
+  // the next, so there is none to judge.
+  EXPECT_NE(ref.out.find("cargo flow: not judged (the run holds no complete half-cycle of the roll)"), std::string::npos)
+      << ref.out;
   auto more = [&](std::vector<std::string> extra) {
     auto a = driven;
     a.insert(a.end(), extra.begin(), extra.end());
