@@ -79,7 +79,10 @@ TEST(TiltValidation, FrictionlessDiscsFailAtALowAngle) {
 // continuous tilt (1 deg/s with moving walls, sampled every 0.5 deg) from the same packings:
 // the mean repose angles agree within 1 degree. Frictionless discs fail early, which keeps
 // the continuous run short. Seed by seed the two protocols differ by up to 4 deg on this
-// 300-particle box: the failure is a single marginal event (docs/tilting-test.md).
+// 300-particle box: the failure is a single marginal event (docs/tilting-test.md). The 1 deg
+// bound is issue 3's, not a tolerance these two seeds justify: their paired differences
+// (-4 and +4 deg) give the mean difference a standard error of 4 deg, so a pass here does not
+// show the issue's point (docs/tilting-test.md, "What this shows, and what it does not").
 TEST(TiltValidation, StepAndRelaxMatchesASlowContinuousRate) {
   std::vector<std::string> sets{kFrictionless, "/contact/rolling=none", "/particles/inertia=disc"};
   auto step = quickCase(sets);
