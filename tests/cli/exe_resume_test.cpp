@@ -382,7 +382,10 @@ TEST(ExeResume, PrescribedRollResumesBitIdentical) {
   Sandbox s;
   s.write("vessel.json", kTinyVessel);
   s.write("case.json", kTinyCase);
-  const std::vector<std::string> driven{"--prescribed-roll", "8", "--growth", "4", "--set", "+/roll/prescribed/ramp_s=0.3"};
+  auto law = [](const char* growth) {
+    return std::vector<std::string>{"--prescribed-roll", "8", "--growth", growth, "--set", "+/roll/prescribed/ramp_s=0.3"};
+  };
+  const std::vector<std::string> driven = law("4");
   const Outcome ref = s.run(rollArgs("ref", driven));
   ASSERT_EQ(ref.code, 0) << ref.err;
   std::printf("uninterrupted: %.1f s\n", ref.seconds);
@@ -403,8 +406,9 @@ TEST(ExeResume, PrescribedRollResumesBitIdentical) {
   const Outcome coupled = s.run(rollArgs("a", {"--resume"}));
   EXPECT_EQ(coupled.code, 2) << coupled.err;
   EXPECT_NE(coupled.err.find("a/resume.bin: the checkpoint is of a different case"), std::string::npos) << coupled.err;
-  const Outcome growth =
-      s.run(rollArgs("a", {"--prescribed-roll", "8", "--growth", "3", "--set", "+/roll/prescribed/ramp_s=0.3", "--resume"}));
+  auto other = law("3");
+  other.push_back("--resume");
+  const Outcome growth = s.run(rollArgs("a", other));
   EXPECT_EQ(growth.code, 2) << growth.err;
   EXPECT_NE(growth.err.find("different case"), std::string::npos) << growth.err;
   const Outcome a2 = s.run(rollArgs("a", more({"--resume"})));
