@@ -11,7 +11,7 @@
 # Usage: scripts/sanitize.sh [--validation | --ci] [--jobs N] [--exclude REGEX] [--configure-only]
 #   --validation      the unit and the validation tests, not only the unit tests
 #   --ci              the unit and the validation tests but those labelled sanitizer_long (the
-#                     ones that take many minutes here, tests/CMakeLists.txt), and of three of
+#                     ones that take many minutes here, tests/CMakeLists.txt), and of two of
 #                     those one case each (label sanitizer_ci): CI's stage
 #   --jobs N          build and test N at a time (default 1; 2 on a 2-core machine)
 #   --exclude REGEX   leave out the tests (and their builds) matching REGEX

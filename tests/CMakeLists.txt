@@ -24,7 +24,7 @@ endforeach()
 file(GLOB VALIDATION CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*_test.cpp)
 foreach(f ${VALIDATION})
   get_filename_component(n ${f} NAME_WE)
-  if(n MATCHES "_size_test$|^coal_coarse_calibration_test$|^seed_repose_calibration_test$")
+  if(n MATCHES "_size_test$|^coal_coarse_calibration_test$|^seed_repose_calibration_test$|^tilt_protocol_test$")
     bulkshift_test(validation_${n} slow ${f})
   else()
     bulkshift_test(validation_${n} validation ${f})
@@ -62,19 +62,19 @@ add_subdirectory(fuzz)  # libFuzzer targets when BULKSHIFT_FUZZ is ON (tests/fuz
 # their normal time, docs/robustness.md "Sanitizers"): label sanitizer_long. CI's sanitizer
 # stage (scripts/sanitize.sh --ci) runs every unit and validation test but these, to stay
 # within CI's time; `scripts/sanitize.sh --validation` runs them all.
-foreach(t validation_calibrate_test validation_pile_test validation_roll_coupled_test validation_tilt_test
+foreach(t validation_calibrate_test validation_pile_test validation_roll_coupled_test
           validation_tilt_friction_series_test validation_tilt_rolling_series_test validation_tilt_rate_test)
   if(TEST ${t})
     set_property(TEST ${t} APPEND PROPERTY LABELS sanitizer_long)
   endif()
 endforeach()
-# Of those, one case each of three runs in CI's sanitizer stage as a test of its own (label
+# Of those, one case each of two runs in CI's sanitizer stage as a test of its own (label
 # sanitizer_ci, which only scripts/sanitize.sh --ci selects; the normal stage runs the whole
-# binaries): the coupled roll's frozen limit (35 s sanitized), the frictionless tilt (148 s)
-# and the viscous-law pile (124 s). The other four are one long case each (218-1023 s).
+# binaries): the coupled roll's frozen limit (38 s sanitized) and the viscous-law pile (122 s).
+# The other four are one long case each (236-1530 s). (validation_tilt_test, one case since
+# its protocol comparison became tilt_protocol_test, label slow, runs whole: 230 s.)
 # COST in the scale of the list below (a sanitized test takes 5-7 times its normal time).
 foreach(tc validation_roll_coupled_test:RollCoupled.ImmovableGranularCargoGivesTheFrozenRoll:8
-           validation_tilt_test:TiltValidation.FrictionlessDiscsFailAtALowAngle:28
            validation_pile_test:Pile.ViscousLawHeapCreeps:24)
   string(REPLACE ":" ";" p ${tc})
   list(GET p 0 t)
@@ -91,7 +91,7 @@ endforeach()
 # ctest -j starts the most costly tests first (COST); on a fresh clone, with no timings of an
 # earlier run, it would otherwise start them in number order and the longest could start last.
 # Seconds of a normal run on 2 cores (the order is what matters).
-foreach(tc cli_exe_resume_test:60 validation_tilt_test:180 validation_tilt_friction_series_test:170
+foreach(tc cli_exe_resume_test:60 validation_tilt_test:50 validation_tilt_friction_series_test:170
            validation_calibrate_test:170 validation_tilt_rolling_series_test:125 validation_pile_test:40
            validation_roll_coupled_test:30 cli_exe_sweep_test:15 core_observer_test:15 cli_test:15
            core_tilt_services_test:15)

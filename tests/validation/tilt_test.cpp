@@ -1,8 +1,7 @@
 // The virtual tilting-box test (assess/tilt.hpp, docs/tilting-test.md) on the small box of
 // examples/quick-tilt.json (90 x 30 mm, ~300 particles of 2.5-3.5 mm):
-//  - frictionless discs without rolling resistance hold only a low angle;
-//  - the step-and-relax protocol agrees with a slow continuous rate within 1 degree, from
-//    the same packings (the same seeds).
+// frictionless discs without rolling resistance hold only a low angle. (Step-and-relax against
+// a slow continuous rate, issue 3's "within 1 degree": tilt_protocol_test.cpp, label slow.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -73,31 +72,4 @@ TEST(TiltValidation, FrictionlessDiscsFailAtALowAngle) {
   EXPECT_LT(r.repose.mean * kRadToDeg, 16.0);
   for (const auto& v : r.repose.perSeed) EXPECT_LT(*v * kRadToDeg, 20.0);
   EXPECT_LT(r.surfaceAfterFailure.mean * kRadToDeg, 10.0);
-}
-
-// Step-and-relax (0.5 deg steps turned at 10 deg/s, held until at rest) against a slow
-// continuous tilt (1 deg/s with moving walls, sampled every 0.5 deg) from the same packings:
-// the mean repose angles agree within 1 degree. Frictionless discs fail early, which keeps
-// the continuous run short. Seed by seed the two protocols differ by up to 4 deg on this
-// 300-particle box: the failure is a single marginal event (docs/tilting-test.md). The 1 deg
-// bound is issue 3's, not a tolerance these two seeds justify: their paired differences
-// (-4 and +4 deg) give the mean difference a standard error of 4 deg, so a pass here does not
-// show the issue's point (docs/tilting-test.md, "What this shows, and what it does not").
-TEST(TiltValidation, StepAndRelaxMatchesASlowContinuousRate) {
-  std::vector<std::string> sets{kFrictionless, "/contact/rolling=none", "/particles/inertia=disc"};
-  auto step = quickCase(sets);
-  step.seeds = {1, 2};
-  step.protocol.kind = assess::TiltProtocolKind::StepRelax;
-  step.protocol.stepRate = 10.0 * core::kDegToRad;
-  auto cont = step;
-  cont.protocol.kind = assess::TiltProtocolKind::Continuous;
-  cont.protocol.rate = 1.0 * core::kDegToRad;
-  cont.protocol.sampleAngle = step.protocol.stepAngle;
-  const auto a = run(step);
-  const auto b = run(cont);
-  print("step-and-relax", a);
-  print("continuous 1 deg/s", b);
-  ASSERT_EQ(a.repose.count, 2);
-  ASSERT_EQ(b.repose.count, 2);
-  EXPECT_LE(std::fabs(a.repose.mean - b.repose.mean) * kRadToDeg, 1.0);
 }
