@@ -22,11 +22,28 @@ namespace {
 
 const std::string kExample = exe::kSource + "/examples/paper-barge/roll.json";
 
-/// A small frozen sweep, one case at a time: 6 cases of 600 s simulated (a third of a second
-/// each here), so that a signal sent when the first result appears lands well before the last.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define BULKSHIFT_TEST_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define BULKSHIFT_TEST_ASAN 1
+#endif
+/// Seconds simulated per case: 600 s is a third of a second of wall time a case in the normal
+/// build; the sanitized executable runs the frozen roll about 20 times slower (6.4 s a case), so
+/// there a case is 60 s (0.6-0.7 s). Either way a signal sent when the first result appears
+/// lands well before the last case ends.
+#ifdef BULKSHIFT_TEST_ASAN
+constexpr int kCaseSeconds = 60;
+#else
+constexpr int kCaseSeconds = 600;
+#endif
+
+/// A small frozen sweep, one case at a time: 6 cases of kCaseSeconds simulated.
 std::vector<std::string> sweepArgs(const std::string& out, std::vector<std::string> extra = {}) {
   std::vector<std::string> a{exe::kExe, "sweep",    kExample, "--omega", "4.0:4.4:0.2", "--amplitude", "0.005,0.01",
-                             "--cargo",  "frozen", "--duration", "600", "--set", "/roll/sample_interval_s=0.1",
+                             "--cargo",  "frozen", "--duration", std::to_string(kCaseSeconds), "--set", "/roll/sample_interval_s=0.1",
                              "--jobs",   "1",      "--out", out};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
@@ -158,7 +175,7 @@ TEST(ExeSweepInterrupt, CheckpointOfAnotherCaseDocumentIsNotContinued) {
   std::vector<std::string> longer = sweepArgs("chg");
   const auto d = std::find(longer.begin(), longer.end(), "--duration");
   ASSERT_NE(d, longer.end());
-  *(d + 1) = "601";
+  *(d + 1) = std::to_string(kCaseSeconds + 1);
   const exe::Outcome again = sweeptest::runProgram(s.dir(), longer);
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.out.find("6 cases (6 run, 0 resumed)"), std::string::npos) << again.out;
@@ -166,7 +183,7 @@ TEST(ExeSweepInterrupt, CheckpointOfAnotherCaseDocumentIsNotContinued) {
   for (const auto& e : fs::directory_iterator(cut / "cases")) {
     EXPECT_FALSE(fs::exists(e.path() / "resume.bin")) << e.path();
     const auto j = nlohmann::json::parse(exe::slurp(e.path() / "result.json"));
-    EXPECT_NEAR(j["duration_s"].get<double>(), 601.0, 0.01) << e.path();
+    EXPECT_NEAR(j["duration_s"].get<double>(), kCaseSeconds + 1.0, 0.01) << e.path();
   }
 }
 
@@ -236,7 +253,7 @@ TEST(ExeSweepTabulate, TablesTheFinishedCasesAndRunsNothing) {
   fs::copy(whole / "cases" / missing[0], part / "cases" / missing[0], fs::copy_options::recursive);
   {
     auto r = nlohmann::json::parse(exe::slurp(whole / "cases" / missing[1] / "result.json"));
-    r["case_document"]["roll"]["duration_s"] = 601;
+    r["case_document"]["roll"]["duration_s"] = kCaseSeconds + 1;
     fs::create_directories(part / "cases" / missing[1]);
     std::ofstream(part / "cases" / missing[1] / "result.json") << r.dump(1);
   }
