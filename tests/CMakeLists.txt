@@ -91,8 +91,8 @@ endforeach()
 # ctest -j starts the most costly tests first (COST); on a fresh clone, with no timings of an
 # earlier run, it would otherwise start them in number order and the longest could start last.
 # Seconds of a normal run on 2 cores (the order is what matters).
-foreach(tc cli_exe_resume_test:60 validation_tilt_test:50 validation_tilt_friction_series_test:170
-           validation_calibrate_test:170 validation_tilt_rolling_series_test:125 validation_pile_test:40
+foreach(tc cli_exe_resume_test:60 validation_tilt_test:50 validation_tilt_friction_series_test:120
+           validation_calibrate_test:170 validation_tilt_rolling_series_test:120 validation_pile_test:40
            validation_roll_coupled_test:30 cli_exe_sweep_test:15 core_observer_test:15 cli_test:15
            core_tilt_services_test:15)
   string(REPLACE ":" ";" p ${tc})

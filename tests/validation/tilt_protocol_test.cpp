@@ -15,7 +15,6 @@
 // BULKSHIFT_TILT_PROTOCOL_THREADS threads (default 2).
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -44,19 +43,6 @@ int envInt(const char* name, int fallback) {
   return static_cast<int>(v);
 }
 
-/// One-sided 95 % quantile of Student's t with `df` degrees of freedom (df >= 1); between the
-/// tabulated values the next lower df's quantile (the larger one: conservative).
-double tQuantile95(int df) {
-  static const double kTable[] = {6.314, 2.920, 2.353, 2.132, 2.015, 1.943, 1.895, 1.860, 1.833, 1.812,
-                                  1.796, 1.782, 1.771, 1.761, 1.753, 1.746, 1.740, 1.734, 1.729, 1.725,
-                                  1.721, 1.717, 1.714, 1.711, 1.708, 1.706, 1.703, 1.701, 1.699, 1.697};
-  if (df <= 30) return kTable[df - 1];
-  if (df < 40) return 1.697;
-  if (df < 60) return 1.684;
-  if (df < 120) return 1.671;
-  return 1.658;
-}
-
 }  // namespace
 
 TEST(TiltProtocol, StepAndRelaxMatchesASlowContinuousRate) {
@@ -82,20 +68,16 @@ TEST(TiltProtocol, StepAndRelaxMatchesASlowContinuousRate) {
   ASSERT_EQ(a.repose.count, n);
   ASSERT_EQ(b.repose.count, n);
 
-  double sum = 0.0, sum2 = 0.0;
+  std::vector<double> d;
   std::printf("seed  step  continuous  difference (deg)\n");
   for (int i = 0; i < n; ++i) {
-    const double d = (*a.repose.perSeed[i] - *b.repose.perSeed[i]) * kRadToDeg;
-    std::printf("%4d %6.2f %8.2f %10.2f\n", i + 1, *a.repose.perSeed[i] * kRadToDeg, *b.repose.perSeed[i] * kRadToDeg, d);
-    sum += d;
-    sum2 += d * d;
+    d.push_back((*a.repose.perSeed[i] - *b.repose.perSeed[i]) * kRadToDeg);
+    std::printf("%4d %6.2f %8.2f %10.2f\n", i + 1, *a.repose.perSeed[i] * kRadToDeg, *b.repose.perSeed[i] * kRadToDeg, d.back());
   }
-  const double mean = sum / n;
-  const double sd = std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1)));
-  const double se = sd / std::sqrt(static_cast<double>(n));
-  const double half = tQuantile95(n - 1) * se;
+  const series::Paired pd = series::paired(d);
   std::printf("%d seeds: step %.2f deg, continuous %.2f deg; paired difference mean %.2f deg, sd %.2f, "
               "se %.2f; 90 %% interval [%.2f, %.2f] deg\n",
-              n, a.repose.mean * kRadToDeg, b.repose.mean * kRadToDeg, mean, sd, se, mean - half, mean + half);
-  EXPECT_LE(std::fabs(mean) + half, 1.0) << "the 90 % interval of the mean paired difference is not inside +/- 1 deg";
+              n, a.repose.mean * kRadToDeg, b.repose.mean * kRadToDeg, pd.mean, pd.sd, pd.se, pd.lower(), pd.upper());
+  EXPECT_GE(pd.lower(), -1.0) << "the 90 % interval of the mean paired difference is not inside +/- 1 deg";
+  EXPECT_LE(pd.upper(), 1.0) << "the 90 % interval of the mean paired difference is not inside +/- 1 deg";
 }

@@ -1,12 +1,15 @@
 // The angle of repose of the virtual tilting-box test rises with the rolling resistance
-// mu_r (issue 3, validation): the quick box (examples/quick-tilt.json, mu = 0.5) at
-// mu_r = 0, 0.2 and 0.4, means over three seeds (with 0, 0.1, 0.3 the means were 33.3, 33.8
-// and 41.3 deg: the 0 to 0.1 rise was only at the one-step threshold, inside the seed noise).
+// mu_r (issue 3, validation): the quick box (examples/quick-tilt.json, mu = 0.5) at mu_r = 0
+// and 0.4, three seeds, the same seeds at both.
 //
-// Tolerance: each mean must exceed the previous one by at least one tilt step (0.5 deg),
-// the resolution of a single angle. Same seeds at every mu_r (common random numbers).
+// Tolerance: the one-sided 95 % lower bound of the mean paired rise must exceed one tilt step
+// (0.5 deg, the resolution of a single angle): series::expectReposeRises. Measured (2026-12-21
+// build): 33.33 and 43.67 deg, rises 11.0, 9.0, 11.0 deg, lower bound 8.4 deg. A middle value
+// was dropped that day: at mu_r = 0.2 the mean was 34.50 deg, paired rises from mu_r = 0 of
+// -3.5, 1.5, 5.5 deg (lower bound -6.4 deg): within the seed noise (so was 0.1, 33.83 deg,
+// before), and the old "each mean 0.5 deg above the last" passed on it by the seeds' luck.
 #include <gtest/gtest.h>
 
 #include "tilt_series_util.hpp"
 
-TEST(TiltSeries, ReposeRisesWithRollingResistance) { series::expectReposeRises("/material/rolling_friction", {0.0, 0.2, 0.4}); }
+TEST(TiltSeries, ReposeRisesWithRollingResistance) { series::expectReposeRises("/material/rolling_friction", 0.0, 0.4); }

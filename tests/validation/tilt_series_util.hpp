@@ -1,11 +1,14 @@
 #pragma once
 // Shared by the tilting-test parameter series (tilt_*_series_test.cpp): the quick box of
-// examples/quick-tilt.json with coarse 2 deg steps while the bed is quiet, three seeds; and
+// examples/quick-tilt.json with coarse 2 deg steps while the bed is quiet, three seeds, and the
+// paired statistics of two runs on the same seeds (also tilt_protocol_test.cpp); and
 // by the calibrated-material tests (runCase, meanRepose).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -43,18 +46,67 @@ inline double meanRepose(const bulkshift::assess::TiltResult& r, const std::stri
   return r.repose.mean * bulkshift::core::kRadToDeg;
 }
 
-/// Runs the quick box at each value of the material field `pointer` and expects the mean
-/// repose angle to rise by at least one tilt step (0.5 deg) from each value to the next.
-inline void expectReposeRises(const std::string& pointer, const std::vector<double>& values) {
-  double last = -1.0;
-  for (double v : values) {
-    const std::string what = pointer + " = " + std::to_string(v);
-    const double mean = meanRepose(run({pointer + "=" + std::to_string(v)}), what);
-    if (last >= 0.0) {
-      EXPECT_GE(mean, last + 0.5) << what;
-    }
-    last = mean;
-  }
+/// One-sided 95 % quantile of Student's t with `df` degrees of freedom (df >= 1); between the
+/// tabulated values the next lower df's quantile (the larger one: conservative).
+inline double tQuantile95(int df) {
+  static const double kTable[] = {6.314, 2.920, 2.353, 2.132, 2.015, 1.943, 1.895, 1.860, 1.833, 1.812,
+                                  1.796, 1.782, 1.771, 1.761, 1.753, 1.746, 1.740, 1.734, 1.729, 1.725,
+                                  1.721, 1.717, 1.714, 1.711, 1.708, 1.706, 1.703, 1.701, 1.699, 1.697};
+  if (df < 1) return std::numeric_limits<double>::infinity();
+  if (df <= 30) return kTable[df - 1];
+  if (df < 40) return 1.697;
+  if (df < 60) return 1.684;
+  if (df < 120) return 1.671;
+  return 1.658;
+}
+
+/// Mean, sample standard deviation and standard error of paired differences (deg).
+struct Paired {
+  double mean = 0.0, sd = 0.0, se = 0.0;
+  int n = 0;
+  /// The one-sided 95 % bounds of the mean (mean -/+ t(0.95, n-1) se).
+  double lower() const { return mean - tQuantile95(n - 1) * se; }
+  double upper() const { return mean + tQuantile95(n - 1) * se; }
+};
+
+inline Paired paired(const std::vector<double>& d) {
+  Paired p;
+  p.n = static_cast<int>(d.size());
+  if (p.n == 0) return p;
+  double sum = 0.0;
+  for (double v : d) sum += v;
+  p.mean = sum / p.n;
+  double ss = 0.0;
+  for (double v : d) ss += (v - p.mean) * (v - p.mean);
+  p.sd = p.n > 1 ? std::sqrt(ss / (p.n - 1)) : 0.0;
+  p.se = p.sd / std::sqrt(static_cast<double>(p.n));
+  return p;
+}
+
+/// Runs the quick box at two values of the material field `pointer`, the same seeds at both
+/// (common random numbers: the packings differ only through the parameter), and expects the
+/// repose angle to rise from `low` to `high`: the one-sided 95 % lower bound of the mean
+/// paired difference (seed by seed, high minus low) must exceed one tilt step (0.5 deg, the
+/// resolution of a single angle). Seed by seed the angle scatters by 2-3 deg on this
+/// 300-particle box, so a rise is shown only between values far enough apart for it to stand
+/// out of that noise.
+inline void expectReposeRises(const std::string& pointer, double low, double high) {
+  const auto a = run({pointer + "=" + std::to_string(low)});
+  const auto b = run({pointer + "=" + std::to_string(high)});
+  meanRepose(a, pointer + " = " + std::to_string(low));
+  meanRepose(b, pointer + " = " + std::to_string(high));
+  ASSERT_EQ(a.repose.count, static_cast<int>(a.seeds.size()));
+  ASSERT_EQ(b.repose.count, static_cast<int>(b.seeds.size()));
+  ASSERT_EQ(a.seeds.size(), b.seeds.size());
+  for (std::size_t i = 0; i < a.seeds.size(); ++i) ASSERT_EQ(a.seeds[i].seed, b.seeds[i].seed);
+  std::vector<double> d;
+  for (std::size_t i = 0; i < a.seeds.size(); ++i)
+    d.push_back((*b.repose.perSeed[i] - *a.repose.perSeed[i]) * bulkshift::core::kRadToDeg);
+  const Paired p = paired(d);
+  std::printf("rise per seed:");
+  for (double v : d) std::printf(" %.2f", v);
+  std::printf(" deg; mean %.2f, sd %.2f, se %.2f, one-sided 95 %% lower bound %.2f deg\n", p.mean, p.sd, p.se, p.lower());
+  EXPECT_GT(p.lower(), 0.5) << pointer << ": the rise from " << low << " to " << high << " is not shown";
 }
 
 }  // namespace series
