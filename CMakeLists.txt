@@ -32,13 +32,8 @@ target_compile_options(bulkshift_flags INTERFACE -Wall -Wextra -Wpedantic -Wshad
   -Wno-sign-conversion -ffp-contract=off $<$<BOOL:${BULKSHIFT_WERROR}>:-Werror>
   $<$<BOOL:${BULKSHIFT_NATIVE}>:-march=native>)
 if(BULKSHIFT_SANITIZE)
-  # In core (the DEM step: no casts but to bytes, no virtual functions, every array a
-  # std::vector) UBSan's per-access checks (alignment, null, pointer-overflow, object-size,
-  # vptr) repeat what ASan checks on every access there, and halved the sanitized step's speed;
-  # core keeps UBSan's arithmetic checks (docs/robustness.md, "Sanitizers"). Everything else
-  # has the whole -fsanitize=undefined.
-  target_compile_options(bulkshift_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
-    $<$<STREQUAL:$<TARGET_PROPERTY:NAME>,bulkshift_core>:-fno-sanitize=alignment,null,pointer-overflow,object-size,vptr>)
+  # (core/CMakeLists.txt leaves UBSan's per-access checks out of the DEM integrator's sources.)
+  target_compile_options(bulkshift_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(bulkshift_flags INTERFACE -fsanitize=address,undefined)
 endif()
 # Test programs whose own code only drives what they test (subprocesses, parsers, the rule

@@ -9,3 +9,15 @@ if(BULKSHIFT_OPENMP)
   target_compile_definitions(bulkshift_core PUBLIC BULKSHIFT_HAVE_OPENMP=1)
 endif()
 target_compile_definitions(bulkshift_core PUBLIC BULKSHIFT_VERSION="${PROJECT_VERSION}")
+# Sanitizer build: in the DEM integrator (step, packing, collision, output: no reader reaches
+# them, no virtual functions, no casts, every array a std::vector) UBSan's per-access checks
+# (alignment, null, pointer-overflow, object-size, vptr) repeat what ASan checks on every load
+# and store, and halved the sanitized step's speed; they keep UBSan's arithmetic checks. The
+# file-facing sources (checkpoints, specs, model compilation), which the fuzzers reach, keep the
+# whole -fsanitize=undefined (docs/robustness.md, "Sanitizers").
+if(BULKSHIFT_SANITIZE)
+  foreach(src step.cpp packing.cpp collision.cpp output.cpp)
+    set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/${src} APPEND PROPERTY COMPILE_OPTIONS
+                 -fno-sanitize=alignment,null,pointer-overflow,object-size,vptr)
+  endforeach()
+endif()
