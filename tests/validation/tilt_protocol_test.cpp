@@ -2,17 +2,21 @@
 // study on the quick box (examples/quick-tilt.json; frictionless discs, which fail early and so
 // keep the continuous run short): for each seed the same packing is tilted by step-and-relax
 // (0.5 deg steps turned at 10 deg/s, held until at rest) and by a slow continuous tilt
-// (1 deg/s, sampled every 0.5 deg), and the difference of the two repose angles is taken.
+// (BULKSHIFT_TILT_PROTOCOL_RATE deg/s, default 0.3, the IMSBC rate and the product's default;
+// sampled every 0.5 deg), and the difference of the two repose angles is taken.
 //
 // The claim is an equivalence, so the test is one (two one-sided tests at 5 %): it passes only
-// when the 90 % confidence interval of the mean paired difference lies inside +/- 1 deg,
-// i.e. |mean| + t(0.95, n-1) * s / sqrt(n) <= 1 deg. Few seeds cannot pass it: on this box a
-// seed's failure is one marginal event and the two protocols differ by up to 4-6 deg seed by
-// seed (docs/tilting-test.md, "When step-and-relax is equivalent to a constant rate"), so the interval
-// is narrow enough only with many seeds (about 100 at a standard deviation of 5.7 deg). Label
-// slow: BULKSHIFT_TILT_PROTOCOL_SEEDS sets the number of seeds (default 32; a seed's two runs
-// take about 110 s of one core, so about 30 min on two); the seeds run side by side on
-// BULKSHIFT_TILT_PROTOCOL_THREADS threads (default 2).
+// when the 90 % confidence interval of the mean paired difference lies inside +/- 1 deg.
+// Measured at 1 deg/s (2026-12-22, 32 seeds, 29 min on two cores): paired differences sd 2.50
+// deg, mean -1.16 deg, 90 % interval [-1.91, -0.41] deg: not equivalent within 1 deg, and
+// not zero either. The continuous run reads higher, by about the rate times the time a
+// failure takes to develop (1 deg/s x 0.5-1 s), so 1 deg/s is not quasi-static on this box
+// (docs/tilting-test.md, "When step-and-relax is equivalent to a constant rate"); 0.3 deg/s
+// predicts a lag of about 0.3 deg. With sd 2.5 deg, 32 seeds give an interval of +/- 0.75 deg
+// about the mean. Label slow: BULKSHIFT_TILT_PROTOCOL_SEEDS sets the number of seeds (default
+// 32; at 1 deg/s a seed's two runs took 92 s of one core; at 0.3 deg/s about an hour for 32
+// seeds on two cores); the seeds run side by side on BULKSHIFT_TILT_PROTOCOL_THREADS threads
+// (default 2).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,23 +35,36 @@ using core::kRadToDeg;
 
 namespace {
 
-int envInt(const char* name, int fallback) {
+int envInt(const char* name, int fallback, long lo) {
   const char* s = std::getenv(name);
   if (!s || !*s) return fallback;
   char* end = nullptr;
   const long v = std::strtol(s, &end, 10);
-  if (*end != '\0' || v < 2 || v > 100000) {
-    ADD_FAILURE() << name << ": expected a whole number from 2 to 100000, got '" << s << "'";
+  if (*end != '\0' || v < lo || v > 100000) {
+    ADD_FAILURE() << name << ": expected a whole number from " << lo << " to 100000, got '" << s << "'";
     return fallback;
   }
   return static_cast<int>(v);
 }
 
+double envRate(const char* name, double fallback) {
+  const char* s = std::getenv(name);
+  if (!s || !*s) return fallback;
+  char* end = nullptr;
+  const double v = std::strtod(s, &end);
+  if (*end != '\0' || !(v > 0.0 && v <= 10.0)) {
+    ADD_FAILURE() << name << ": expected a rate in deg/s above 0 and at most 10, got '" << s << "'";
+    return fallback;
+  }
+  return v;
+}
+
 }  // namespace
 
 TEST(TiltProtocol, StepAndRelaxMatchesASlowContinuousRate) {
-  const int n = envInt("BULKSHIFT_TILT_PROTOCOL_SEEDS", 32);
-  const int threads = envInt("BULKSHIFT_TILT_PROTOCOL_THREADS", 2);
+  const int n = envInt("BULKSHIFT_TILT_PROTOCOL_SEEDS", 32, 2);
+  const int threads = envInt("BULKSHIFT_TILT_PROTOCOL_THREADS", 2, 1);
+  const double rateDeg = envRate("BULKSHIFT_TILT_PROTOCOL_RATE", 0.3);
   auto step = assess::loadTiltCase(series::sourceDir() + "/examples/quick-tilt.json",
                                    {R"(/material={"name": "frictionless", "density_kg_m3": 1310, "youngs_modulus_pa": 2e6, "restitution": 0.5,
                                                   "friction": 0, "rolling_friction": 0})",
@@ -59,7 +76,7 @@ TEST(TiltProtocol, StepAndRelaxMatchesASlowContinuousRate) {
   step.protocol.stepRate = 10.0 * core::kDegToRad;
   auto cont = step;
   cont.protocol.kind = assess::TiltProtocolKind::Continuous;
-  cont.protocol.rate = 1.0 * core::kDegToRad;
+  cont.protocol.rate = rateDeg * core::kDegToRad;
   cont.protocol.sampleAngle = step.protocol.stepAngle;
   assess::NullProgress p;
   assess::CancelToken c;
@@ -75,9 +92,9 @@ TEST(TiltProtocol, StepAndRelaxMatchesASlowContinuousRate) {
     std::printf("%4d %6.2f %8.2f %10.2f\n", i + 1, *a.repose.perSeed[i] * kRadToDeg, *b.repose.perSeed[i] * kRadToDeg, d.back());
   }
   const series::Paired pd = series::paired(d);
-  std::printf("%d seeds: step %.2f deg, continuous %.2f deg; paired difference mean %.2f deg, sd %.2f, "
+  std::printf("%d seeds: step %.2f deg, continuous (%.2f deg/s) %.2f deg; paired difference mean %.2f deg, sd %.2f, "
               "se %.2f; 90 %% interval [%.2f, %.2f] deg\n",
-              n, a.repose.mean * kRadToDeg, b.repose.mean * kRadToDeg, pd.mean, pd.sd, pd.se, pd.lower(), pd.upper());
+              n, a.repose.mean * kRadToDeg, rateDeg, b.repose.mean * kRadToDeg, pd.mean, pd.sd, pd.se, pd.lower(), pd.upper());
   EXPECT_GE(pd.lower(), -1.0) << "the 90 % interval of the mean paired difference is not inside +/- 1 deg";
   EXPECT_LE(pd.upper(), 1.0) << "the 90 % interval of the mean paired difference is not inside +/- 1 deg";
 }
