@@ -70,9 +70,10 @@ foreach(t validation_calibrate_test validation_pile_test validation_roll_coupled
 endforeach()
 # Of those, one case each of two runs in CI's sanitizer stage as a test of its own (label
 # sanitizer_ci, which only scripts/sanitize.sh --ci selects; the normal stage runs the whole
-# binaries): the coupled roll's frozen limit (38 s sanitized) and the viscous-law pile (122 s).
-# The other four are one long case each (236-1530 s). (validation_tilt_test, one case since
-# its protocol comparison became tilt_protocol_test, label slow, runs whole: 230 s.)
+# binaries): the coupled roll's frozen limit (26 s sanitized in CI) and the viscous-law pile
+# (73 s). The other four are one long case each (236-1530 s with the whole UBSan in the DEM
+# step). (validation_tilt_test, one case since its protocol comparison became
+# tilt_protocol_test, label slow, runs whole: 124 s.)
 # COST in the scale of the list below (a sanitized test takes 5-7 times its normal time).
 foreach(tc validation_roll_coupled_test:RollCoupled.ImmovableGranularCargoGivesTheFrozenRoll:8
            validation_pile_test:Pile.ViscousLawHeapCreeps:24)

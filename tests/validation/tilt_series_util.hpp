@@ -64,9 +64,10 @@ inline double tQuantile95(int df) {
 struct Paired {
   double mean = 0.0, sd = 0.0, se = 0.0;
   int n = 0;
-  /// The one-sided 95 % bounds of the mean (mean -/+ t(0.95, n-1) se).
-  double lower() const { return mean - tQuantile95(n - 1) * se; }
-  double upper() const { return mean + tQuantile95(n - 1) * se; }
+  /// The one-sided 95 % bounds of the mean (mean -/+ t(0.95, n-1) se); unbounded with fewer
+  /// than two differences, which say nothing of the spread.
+  double lower() const { return n < 2 ? -std::numeric_limits<double>::infinity() : mean - tQuantile95(n - 1) * se; }
+  double upper() const { return n < 2 ? std::numeric_limits<double>::infinity() : mean + tQuantile95(n - 1) * se; }
 };
 
 inline Paired paired(const std::vector<double>& d) {
