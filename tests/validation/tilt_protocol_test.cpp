@@ -65,11 +65,9 @@ TEST(TiltProtocol, StepAndRelaxMatchesASlowContinuousRate) {
   const int n = envInt("BULKSHIFT_TILT_PROTOCOL_SEEDS", 32, 2);
   const int threads = envInt("BULKSHIFT_TILT_PROTOCOL_THREADS", 2, 1);
   const double rateDeg = envRate("BULKSHIFT_TILT_PROTOCOL_RATE", 0.3);
-  auto step = assess::loadTiltCase(series::sourceDir() + "/examples/quick-tilt.json",
-                                   {R"(/material={"name": "frictionless", "density_kg_m3": 1310, "youngs_modulus_pa": 2e6, "restitution": 0.5,
-                                                  "friction": 0, "rolling_friction": 0})",
-                                    "/contact/rolling=none", "/particles/inertia=disc",
-                                    "/solver/threads=" + std::to_string(threads)});
+  auto sets = series::frictionlessDiscs();
+  sets.push_back("/solver/threads=" + std::to_string(threads));
+  auto step = assess::loadTiltCase(series::sourceDir() + "/examples/quick-tilt.json", sets);
   step.seeds.clear();
   for (int s = 1; s <= n; ++s) step.seeds.push_back(static_cast<std::uint64_t>(s));
   step.protocol.kind = assess::TiltProtocolKind::StepRelax;

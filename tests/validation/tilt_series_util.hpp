@@ -22,6 +22,14 @@ inline std::string sourceDir() {
   return s ? s : ".";
 }
 
+/// The --set edits that make the quick box's grains frictionless discs (no sliding friction,
+/// no rolling resistance, disc inertia): tilt_test.cpp and tilt_protocol_test.cpp.
+inline std::vector<std::string> frictionlessDiscs() {
+  return {R"(/material={"name": "frictionless", "density_kg_m3": 1310, "youngs_modulus_pa": 2e6, "restitution": 0.5,
+                        "friction": 0, "rolling_friction": 0})",
+          "/contact/rolling=none", "/particles/inertia=disc"};
+}
+
 /// Runs the tilt case `file` (relative to the source tree) with the --set edits `sets`.
 inline bulkshift::assess::TiltResult runCase(const std::string& file, const std::vector<std::string>& sets) {
   auto req = bulkshift::assess::loadTiltCase(sourceDir() + "/" + file, sets);

@@ -6,29 +6,20 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "bulkshift/assess/tilt.hpp"
 #include "bulkshift/core/vec.hpp"
+#include "tilt_series_util.hpp"
 
 using namespace bulkshift;
 using core::kRadToDeg;
 
 namespace {
 
-std::string sourceDir() {
-  const char* s = std::getenv("BULKSHIFT_SOURCE_DIR");
-  return s ? s : ".";
-}
-
-const char* kFrictionless =
-    R"(/material={"name": "frictionless", "density_kg_m3": 1310, "youngs_modulus_pa": 2e6, "restitution": 0.5,
-                  "friction": 0, "rolling_friction": 0})";
-
 assess::TiltRequest quickCase(std::vector<std::string> sets) {
-  return assess::loadTiltCase(sourceDir() + "/examples/quick-tilt.json", sets);
+  return assess::loadTiltCase(series::sourceDir() + "/examples/quick-tilt.json", sets);
 }
 
 assess::TiltResult run(const assess::TiltRequest& r) {
@@ -53,7 +44,7 @@ void print(const char* what, const assess::TiltResult& r) {
 // friction angle of about 5.7 deg (mu = 0.1) in steady flow and more at the peak of a dense,
 // poured packing. Kept here, disabled, as the open item.
 TEST(TiltValidation, DISABLED_FrictionlessDiscsReposeBelowFiveDegrees) {
-  auto req = quickCase({kFrictionless, "/contact/rolling=none", "/particles/inertia=disc"});
+  auto req = quickCase(series::frictionlessDiscs());
   const auto r = run(req);
   print("frictionless", r);
   ASSERT_EQ(r.repose.count, static_cast<int>(req.seeds.size()));
@@ -64,7 +55,7 @@ TEST(TiltValidation, DISABLED_FrictionlessDiscsReposeBelowFiveDegrees) {
 // the same box (mu = 0.5, mu_r = 0.1: about 35 deg); measured 10.5-15 deg per seed, the
 // surface after failure at 7-9 deg.
 TEST(TiltValidation, FrictionlessDiscsFailAtALowAngle) {
-  auto req = quickCase({kFrictionless, "/contact/rolling=none", "/particles/inertia=disc"});
+  auto req = quickCase(series::frictionlessDiscs());
   req.seeds = {1, 2};
   const auto r = run(req);
   print("frictionless", r);
