@@ -1,15 +1,20 @@
 // The tilting-test services that the validation tests run only at full size: the
 // calibration search (assess/calibrate.hpp, one and two parameters) and the rate study
-// (assess/rate_study.hpp, convergence mode), driven end to end on a box of about 66 grains
-// so that they are cheap enough for CI's sanitizer stage (label unit), where the validation
-// tests that use them are too long to run (tests/CMakeLists.txt, sanitizer_long).
+// (assess/rate_study.hpp, convergence and table modes), driven end to end on a box of about
+// 66 grains so that they are cheap enough for CI's sanitizer stage (label unit), where the
+// validation tests that use them are too long to run (tests/CMakeLists.txt, sanitizer_long).
+// With these cases, every line those validation tests execute is executed here or in another
+// test of the stage (measured by scripts/sanitizer_coverage.sh: docs/robustness.md, "In CI").
 //
 // What is checked is the mechanics, not the physics (that is calibrate_test and
 // tilt_rate_test, on the 300-grain box): the evaluation budget is kept, every evaluated value
 // lies within its bounds, the best evaluation is the one with the smallest residual, the
 // written files parse and say what the result says, the written material carries the best
-// value, the convergence mode halves the rate, and a cancel writes the evaluations so far
-// marked incomplete. Each of these can fail; none depends on how noisy a 66-grain angle is.
+// value, the bracket's step doubles and false position then lands inside the bracket, the
+// convergence mode halves the rate, the table mode runs the given rates fastest first, and a
+// cancel writes the evaluations so far marked incomplete. Each of these can fail. One case
+// (the bracket) depends on where this box's angle lies against friction, which is fixed for
+// a fixed seed; its messages print the path so that a change of the physics is seen as one.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -208,4 +213,62 @@ TEST(RateStudyService, ConvergenceModeHalvesTheRateAndWritesItsFiles) {
   const auto j = readJson(dir / "rate_study.json");
   EXPECT_EQ(j.at("converged"), r.converged);
   for (const char* f : {"rate_study.csv", "rate_com.svg", "rate_angles.svg"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+}
+
+TEST(CalibrationService, OneParameterBracketDoublesItsStepThenFalsePositionMeetsTheTolerance) {
+  // A target the first steps do not reach: the bracket search doubles its step until the
+  // residual changes sign, then false position (Illinois) narrows the bracket to the
+  // tolerance. Friction starts at 0.02 in [0, 0.2], so the first step is
+  // h = max(0.5 x 0.02, 0.1 x 0.2) = 0.02 and the next 0.04. The tolerance is wide (2 deg)
+  // because a 66-grain angle moves in steps of the tilt step and with the packing; what is
+  // checked is the path the search takes, which is deterministic for a fixed seed (the
+  // messages print it: friction -> angle of repose of every evaluation).
+  assess::CalibrationRequest req;
+  req.tilt = tinyBox({"/material/friction=0.02", "/material/rolling_friction=0", "/contact/rolling=none"});
+  req.measuredRepose = 24.0 * core::kDegToRad;
+  req.tolerance = 2.0 * core::kDegToRad;
+  req.vary = {{assess::CalibrationParameter::Friction, 0.0, 0.2}};
+  req.maxEvaluations = 10;
+  const auto r = runAndCheck(req, "bracket");
+  std::string path;  // mu -> repose angle of every evaluation, for the failure messages
+  for (const auto& ev : r.evaluations)
+    path += " " + std::to_string(ev.values[0]) + " -> " + std::to_string(ev.repose.mean * core::kRadToDeg) + " deg;";
+  ASSERT_GE(r.evaluations.size(), 4u) << r.status << ":" << path;
+  const auto& e = r.evaluations;
+  // The first two evaluations fall short of the target on the same side: the step doubles.
+  ASSERT_LT(e[0].reposeResidual, 0.0) << "the target must lie beyond the first step for this test:" << path;
+  ASSERT_LT(e[1].reposeResidual, 0.0) << "the target must lie beyond the first step for this test:" << path;
+  EXPECT_NEAR(e[1].values[0] - e[0].values[0], 0.02, 1e-12);
+  EXPECT_NEAR(e[2].values[0] - e[1].values[0], 0.04, 1e-12);
+  // The evaluation that brackets the target, then a point strictly inside the bracket.
+  std::size_t k = 2;
+  while (k < e.size() && e[k].reposeResidual < 0.0) ++k;
+  ASSERT_LT(k + 1, e.size()) << "no bracket then false-position step: " << r.status << ":" << path;
+  EXPECT_GT(e[k + 1].values[0], e[k - 1].values[0]);
+  EXPECT_LT(e[k + 1].values[0], e[k].values[0]);
+  EXPECT_TRUE(r.converged) << r.status << ":" << path;
+  EXPECT_EQ(r.status, "converged");
+  ASSERT_EQ(r.parameterUncertainty.size(), 1u);
+}
+
+TEST(RateStudyService, TableModeRunsTheGivenRatesFastestFirst) {
+  // Without the convergence mode the study runs exactly the rates given, fastest first
+  // whatever their order on the command line, and says "done".
+  assess::RateStudyRequest req;
+  req.base = tinyBox(kLowFriction);
+  req.rates = {16.0 * core::kDegToRad, 32.0 * core::kDegToRad};
+  const fs::path dir = freshDir("rate-table");
+  req.outDir = dir.string();
+  assess::NullProgress p;
+  assess::CancelToken c;
+  const auto r = assess::runRateStudy(req, p, c);
+  ASSERT_EQ(r.points.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.points[0].rate, 32.0 * core::kDegToRad);
+  EXPECT_DOUBLE_EQ(r.points[1].rate, 16.0 * core::kDegToRad);
+  EXPECT_FALSE(r.converge);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.status, "done");
+  const auto j = readJson(dir / "rate_study.json");
+  ASSERT_EQ(j.at("points").size(), 2u);
+  EXPECT_EQ(j.at("status"), "done");
 }
