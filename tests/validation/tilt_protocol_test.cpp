@@ -12,11 +12,12 @@
 // not zero either. The continuous run reads higher, by about the rate times the time a
 // failure takes to develop (1 deg/s x 0.5-1 s), so 1 deg/s is not quasi-static on this box
 // (docs/tilting-test.md, "When step-and-relax is equivalent to a constant rate"); 0.3 deg/s
-// predicts a lag of about 0.3 deg. With sd 2.5 deg, 32 seeds give an interval of +/- 0.75 deg
-// about the mean. Label slow: BULKSHIFT_TILT_PROTOCOL_SEEDS sets the number of seeds (default
-// 32; at 1 deg/s a seed's two runs took 92 s of one core; at 0.3 deg/s about an hour for 32
-// seeds on two cores); the seeds run side by side on BULKSHIFT_TILT_PROTOCOL_THREADS threads
-// (default 2).
+// predicts a lag of about 0.3 deg. Measured at 0.3 deg/s, the default (2026-12-22, 32 seeds,
+// 75 min on two cores): step 12.62 deg, continuous 12.56 deg, paired differences sd 2.52 deg,
+// mean +0.06 deg, 90 % interval [-0.69, 0.82] deg: equivalent within 1 deg, the test passes.
+// Label slow: BULKSHIFT_TILT_PROTOCOL_SEEDS sets the number of seeds (default 32; at 1 deg/s
+// a seed's two runs took 92 s of one core, at 0.3 deg/s about 175 s); the seeds run side by
+// side on BULKSHIFT_TILT_PROTOCOL_THREADS threads (default 2).
 #include <gtest/gtest.h>
 
 #include <cmath>
