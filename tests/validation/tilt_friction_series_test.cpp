@@ -8,7 +8,7 @@
 // was dropped that day: at mu = 0.5 the mean was 33.83 deg, 2.3 deg below the mu = 1.0 mean,
 // with paired rises -1.0, 2.5, 5.5 deg whose lower bound (-3.2 deg) shows nothing; the test
 // passed the old "each mean 0.5 deg above the last" by the seeds' luck, not by a rise three
-// seeds resolve.
+// seeds resolve. On 16 seeds the middle step is shown (tilt_monotone_test, label slow).
 #include <gtest/gtest.h>
 
 #include "tilt_series_util.hpp"

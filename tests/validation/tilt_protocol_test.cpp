@@ -36,18 +36,6 @@ using core::kRadToDeg;
 
 namespace {
 
-int envInt(const char* name, int fallback, long lo) {
-  const char* s = std::getenv(name);
-  if (!s || !*s) return fallback;
-  char* end = nullptr;
-  const long v = std::strtol(s, &end, 10);
-  if (*end != '\0' || v < lo || v > 100000) {
-    ADD_FAILURE() << name << ": expected a whole number from " << lo << " to 100000, got '" << s << "'";
-    return fallback;
-  }
-  return static_cast<int>(v);
-}
-
 double envRate(const char* name, double fallback) {
   const char* s = std::getenv(name);
   if (!s || !*s) return fallback;
@@ -63,8 +51,8 @@ double envRate(const char* name, double fallback) {
 }  // namespace
 
 TEST(TiltProtocol, StepAndRelaxMatchesASlowContinuousRate) {
-  const int n = envInt("BULKSHIFT_TILT_PROTOCOL_SEEDS", 32, 2);
-  const int threads = envInt("BULKSHIFT_TILT_PROTOCOL_THREADS", 2, 1);
+  const int n = series::envInt("BULKSHIFT_TILT_PROTOCOL_SEEDS", 32, 2);
+  const int threads = series::envInt("BULKSHIFT_TILT_PROTOCOL_THREADS", 2, 1);
   const double rateDeg = envRate("BULKSHIFT_TILT_PROTOCOL_RATE", 0.3);
   auto sets = series::frictionlessDiscs();
   sets.push_back("/solver/threads=" + std::to_string(threads));

@@ -8,6 +8,7 @@
 // was dropped that day: at mu_r = 0.2 the mean was 34.50 deg, paired rises from mu_r = 0 of
 // -3.5, 1.5, 5.5 deg (lower bound -6.4 deg): within the seed noise (so was 0.1, 33.83 deg,
 // before), and the old "each mean 0.5 deg above the last" passed on it by the seeds' luck.
+// On 40 seeds the middle step is shown (tilt_monotone_test, label slow).
 #include <gtest/gtest.h>
 
 #include "tilt_series_util.hpp"

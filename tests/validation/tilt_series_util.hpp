@@ -22,6 +22,20 @@ inline std::string sourceDir() {
   return s ? s : ".";
 }
 
+/// The whole number in the environment variable `name` (`fallback` when unset or empty); a
+/// value that is not a whole number from `lo` to 100000 fails the test and gives `fallback`.
+inline int envInt(const char* name, int fallback, long lo) {
+  const char* s = std::getenv(name);
+  if (!s || !*s) return fallback;
+  char* end = nullptr;
+  const long v = std::strtol(s, &end, 10);
+  if (*end != '\0' || v < lo || v > 100000) {
+    ADD_FAILURE() << name << ": expected a whole number from " << lo << " to 100000, got '" << s << "'";
+    return fallback;
+  }
+  return static_cast<int>(v);
+}
+
 /// The --set edits that make the quick box's grains frictionless discs (no sliding friction,
 /// no rolling resistance, disc inertia): tilt_test.cpp and tilt_protocol_test.cpp.
 inline std::vector<std::string> frictionlessDiscs() {
