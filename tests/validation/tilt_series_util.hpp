@@ -1,11 +1,12 @@
 #pragma once
-// Shared by the tilting-test parameter series (tilt_*_series_test.cpp): the quick box of
-// examples/quick-tilt.json with coarse 2 deg steps while the bed is quiet, three seeds, and the
-// paired statistics of two runs on the same seeds (also tilt_protocol_test.cpp); and
-// by the calibrated-material tests (runCase, meanRepose).
+// Shared by the tilting-test parameter series (tilt_*_series_test.cpp: two values on the case's
+// three seeds; tilt_monotone_test.cpp: every step of a longer series on more seeds), the
+// paired statistics of two runs on the same seeds (also tilt_protocol_test.cpp), and the
+// calibrated-material tests (runCase, meanRepose).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -106,30 +107,51 @@ inline Paired paired(const std::vector<double>& d) {
   return p;
 }
 
-/// Runs the quick box at two values of the material field `pointer`, the same seeds at both
-/// (common random numbers: the packings differ only through the parameter), and expects the
-/// repose angle to rise from `low` to `high`: the one-sided 95 % lower bound of the mean
-/// paired difference (seed by seed, high minus low) must exceed one tilt step (0.5 deg, the
-/// resolution of a single angle). Seed by seed the angle scatters by 2-3 deg on this
-/// 300-particle box, so a rise is shown only between values far enough apart for it to stand
-/// out of that noise.
+/// Runs the quick box at each of `values` of the material field `pointer` on seeds 1..n
+/// (common random numbers: the packings differ only through the parameter), the seeds side by
+/// side on `threads` threads, and expects every step of the series to rise: the one-sided 95 %
+/// lower bound of the mean paired difference (seed by seed, each value minus the one before)
+/// must exceed one tilt step (0.5 deg, the resolution of a single angle). Each step is its own
+/// test at 5 % and all must pass (intersection-union: no correction for the number of steps).
+inline void expectRiseThroughEachStep(const std::string& pointer, const std::vector<double>& values, int n, int threads) {
+  std::vector<bulkshift::assess::TiltResult> r;
+  for (double v : values) {
+    auto req = bulkshift::assess::loadTiltCase(sourceDir() + "/examples/quick-tilt.json",
+                                               {pointer + "=" + std::to_string(v), "/tilt/coarse_step_deg=2",
+                                                "/solver/threads=" + std::to_string(threads)});
+    req.seeds.clear();
+    for (int s = 1; s <= n; ++s) req.seeds.push_back(static_cast<std::uint64_t>(s));
+    bulkshift::assess::NullProgress p;
+    bulkshift::assess::CancelToken c;
+    r.push_back(bulkshift::assess::runTilt(req, p, c));
+    ASSERT_EQ(r.back().repose.count, n) << pointer << " = " << v << ": a seed found no angle of repose";
+  }
+  std::printf("%s; seed", pointer.c_str());
+  for (double v : values) std::printf("  %7.2f", v);
+  std::printf("  (repose, deg)\n");
+  for (int i = 0; i < n; ++i) {
+    std::printf("%4d", i + 1);
+    for (const auto& x : r) std::printf(" %8.2f", *x.repose.perSeed[i] * bulkshift::core::kRadToDeg);
+    std::printf("\n");
+  }
+  for (std::size_t k = 0; k + 1 < values.size(); ++k) {
+    std::vector<double> d;
+    for (int i = 0; i < n; ++i) d.push_back((*r[k + 1].repose.perSeed[i] - *r[k].repose.perSeed[i]) * bulkshift::core::kRadToDeg);
+    const Paired pd = paired(d);
+    std::printf("%s %.2f -> %.2f: means %.2f -> %.2f deg; paired rise mean %.2f, sd %.2f, se %.2f, "
+                "one-sided 95 %% lower bound %.2f deg\n",
+                pointer.c_str(), values[k], values[k + 1], r[k].repose.mean * bulkshift::core::kRadToDeg,
+                r[k + 1].repose.mean * bulkshift::core::kRadToDeg, pd.mean, pd.sd, pd.se, pd.lower());
+    EXPECT_GT(pd.lower(), 0.5) << "the rise of " << pointer << " from " << values[k] << " to " << values[k + 1] << " is not shown";
+  }
+}
+
+/// The two-value form, on the case's three seeds (1, 2, 3) and one thread: the rise from `low`
+/// to `high`. Seed by seed the angle scatters by 2-5 deg on this 300-particle box, so three
+/// seeds show a rise only between values far apart (tilt_monotone_test has the steps between,
+/// on more seeds).
 inline void expectReposeRises(const std::string& pointer, double low, double high) {
-  const auto a = run({pointer + "=" + std::to_string(low)});
-  const auto b = run({pointer + "=" + std::to_string(high)});
-  meanRepose(a, pointer + " = " + std::to_string(low));
-  meanRepose(b, pointer + " = " + std::to_string(high));
-  ASSERT_EQ(a.repose.count, static_cast<int>(a.seeds.size()));
-  ASSERT_EQ(b.repose.count, static_cast<int>(b.seeds.size()));
-  ASSERT_EQ(a.seeds.size(), b.seeds.size());
-  for (std::size_t i = 0; i < a.seeds.size(); ++i) ASSERT_EQ(a.seeds[i].seed, b.seeds[i].seed);
-  std::vector<double> d;
-  for (std::size_t i = 0; i < a.seeds.size(); ++i)
-    d.push_back((*b.repose.perSeed[i] - *a.repose.perSeed[i]) * bulkshift::core::kRadToDeg);
-  const Paired p = paired(d);
-  std::printf("rise per seed:");
-  for (double v : d) std::printf(" %.2f", v);
-  std::printf(" deg; mean %.2f, sd %.2f, se %.2f, one-sided 95 %% lower bound %.2f deg\n", p.mean, p.sd, p.se, p.lower());
-  EXPECT_GT(p.lower(), 0.5) << pointer << ": the rise from " << low << " to " << high << " is not shown";
+  expectRiseThroughEachStep(pointer, {low, high}, 3, 1);
 }
 
 }  // namespace series
