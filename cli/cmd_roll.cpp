@@ -154,6 +154,8 @@ int runRoll(const po::variables_map& vm) {
       std::printf("M3: no capsize up to %.4g m at %g rad/s (%d runs)\n", req.critical.aMax, r.critical->omega,
                   r.critical->runs);
   }
+  if (s.granular)
+    std::printf("largest overlap %.3g %% of a diameter at t = %.4g s\n", 100.0 * s.maxOverlapRatio, s.maxOverlapTime);
   std::printf("energy residual %.3g of the work put in; %llu steps of %.3g s, %.1f s\n", s.energyResidualFraction,
               static_cast<unsigned long long>(s.steps), s.timeStep, r.wallSeconds);
   std::printf("result    %s\n", (std::filesystem::path(args.outDir) / "result.json").string().c_str());

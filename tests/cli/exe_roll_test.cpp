@@ -106,6 +106,27 @@ TEST(ExeRoll, SmallGranularRun) {
   EXPECT_EQ(table.rfind("start_s,end_s,peak_deg,com_shift_x_m,net_com_shift_x_m,max_moving_fraction,flows\n", 0), 0u);
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), j["cargo_flow"]["half_cycles"].get<int>() + 1);
   EXPECT_NE(r.out.find("cargo flow: "), std::string::npos) << r.out;
+  // The largest overlap over the run, with its time, in the result and the summary; warned
+  // about above /solver/overlap_warning (default 1 % of a diameter), on either side of it.
+  const double ov = j["max_overlap_ratio"].get<double>();
+  EXPECT_GT(ov, 0.0);
+  EXPECT_LT(ov, 0.5);
+  EXPECT_GE(j["max_overlap_time_s"].get<double>(), 0.0);
+  EXPECT_LE(j["max_overlap_time_s"].get<double>(), 1.0 + 1e-9);
+  EXPECT_NE(r.out.find("largest overlap "), std::string::npos) << r.out;
+  auto warned = [](const nlohmann::json& res) {
+    for (const auto& w : res["warnings"])
+      if (w.get<std::string>().rfind("max overlap ", 0) == 0) return true;
+    return false;
+  };
+  EXPECT_EQ(warned(j), ov > 0.01) << j["warnings"].dump();
+  const std::string other = ov > 0.01 ? "0.5" : std::to_string(0.5 * ov);
+  const Outcome r2 = s.run({"roll", "case.json", "--out", "out2", "--set", "/solver={\"overlap_warning\": " + other + "}"});
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  const auto j2 = nlohmann::json::parse(slurp(s.dir() / "out2/result.json"));
+  EXPECT_EQ(j2["max_overlap_ratio"].get<double>(), ov) << "the threshold changes the warning only";
+  EXPECT_EQ(warned(j2), !(ov > 0.01)) << j2["warnings"].dump();
+  EXPECT_EQ(r2.err.find("bulkshift: warning: max overlap ") != std::string::npos, !(ov > 0.01)) << r2.err;
 }
 
 // --prescribed-roll drives the hold (docs/roll.md, "Prescribed roll"): at 4 rad/s, 20 deg after

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "../json_util.hpp"
+#include "../num_text.hpp"
 #include "bulkshift/assess/case_io.hpp"
 #include "bulkshift/assess/roll.hpp"
 #include "bulkshift/assess/output_dir.hpp"
@@ -618,6 +619,11 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
   if (gp) {
     res.halfCycles = halfCycles(res.series);
     res.flow = cargoFlow(res.halfCycles, req.flowShiftDiameters * gran.model->dMean);
+    const double limit = gran.model->spec.solver.overlapWarning;
+    if (res.series.maxOverlapRatio > limit)
+      warn("max overlap " + detail::printNum(100.0 * res.series.maxOverlapRatio, "%.3g") + " % of a diameter at t = " +
+           detail::printNum(res.series.maxOverlapTime, "%.4g") + " s, above /solver/overlap_warning (" +
+           detail::printNum(100.0 * limit) + " %): the contacts are too soft for this load, or the time step too large");
   }
 
   if (req.criticalAmplitude) {

@@ -147,6 +147,8 @@ nlohmann::json RollResult::toJson() const {
                      {"particles", particles},
                      {"slice_scale", sliceScale}};
   j["time_step_s"] = s.timeStep;
+  j["max_overlap_ratio"] = s.granular ? json(s.maxOverlapRatio) : json(nullptr);
+  j["max_overlap_time_s"] = s.granular ? json(s.maxOverlapTime) : json(nullptr);
   j["steps"] = s.steps;
   j["wall_seconds"] = wallSeconds;
   j["warnings"] = warnings;

@@ -41,6 +41,8 @@ inline void writeSeries(resume::Out& o, const RollSeries& s) {
     o.f64(v);
   o.u64(s.steps);
   o.flag(s.granular);
+  o.f64(s.maxOverlapRatio);
+  o.f64(s.maxOverlapTime);
   for (double v : {s.cargo.mass, s.cargo.com.x(), s.cargo.com.y(), s.cargo.inertia, s.totalInertia}) o.f64(v);
 }
 
@@ -63,6 +65,8 @@ inline RollSeries readSeries(resume::In& in) {
     *v = in.f64();
   s.steps = in.u64();
   s.granular = in.flag();
+  s.maxOverlapRatio = in.f64();
+  s.maxOverlapTime = in.f64();
   double cx = 0, cy = 0;
   for (double* v : {&s.cargo.mass, &cx, &cy, &s.cargo.inertia, &s.totalInertia}) *v = in.f64();
   s.cargo.com = {cx, cy};

@@ -419,6 +419,11 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
       in.pose.angularVelocity = wPred;
       step(*granular->model, granular->state, *granular->ws, in);
       cm1 = S * wallLoads(*granular->ws).totalMoment;
+      const double ov = lastStepEvents(*granular->model, *granular->ws).maxOverlapRatio;
+      if (ov > out.maxOverlapRatio) {
+        out.maxOverlapRatio = ov;
+        out.maxOverlapTime = t1;
+      }
     } else {
       cm1 = cargoMomentFrozen(phi1);
     }

@@ -234,6 +234,11 @@ struct RollSeries {
   double timeStep = 0.0;          ///< s
   std::uint64_t steps = 0;
   bool granular = false;
+  /// Granular: the largest particle overlap over the run / the smaller diameter of its pair
+  /// (or the grain's against a wall), and the time it happened (s). The quality check of the
+  /// contact stiffness and the time step (solver.overlap_warning, default 1 %).
+  double maxOverlapRatio = 0.0;
+  double maxOverlapTime = 0.0;
   RigidCargo cargo;               ///< the frozen cargo, or the rigid equivalent of the initial packing
   double totalInertia = 0.0;      ///< I_h + dI + I_c, kg m^2
 };
