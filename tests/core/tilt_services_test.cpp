@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -271,4 +272,41 @@ TEST(RateStudyService, TableModeRunsTheGivenRatesFastestFirst) {
   const auto j = readJson(dir / "rate_study.json");
   ASSERT_EQ(j.at("points").size(), 2u);
   EXPECT_EQ(j.at("status"), "done");
+}
+
+// Each seed's largest overlap over the tilt (TiltSeedResult::maxOverlapRatio) goes to
+// result.json with the tilt it happened at, and a warning says so above
+// /solver/overlap_warning, on either side of the threshold.
+TEST(TiltService, ReportsEachSeedsLargestOverlap) {
+  auto run = [](const std::string& name, std::vector<std::string> sets) {
+    assess::TiltRequest req = tinyBox(std::move(sets));
+    req.outDir = freshDir(name).string();
+    assess::NullProgress p;
+    assess::CancelToken c;
+    assess::TiltResult r = assess::runTilt(req, p, c);  // before the file is read
+    return std::make_pair(std::move(r), readJson(fs::path(req.outDir) / "result.json"));
+  };
+  auto warned = [](const assess::TiltResult& r) {
+    for (const auto& w : r.warnings)
+      if (w.find("max overlap ") != std::string::npos) return true;
+    return false;
+  };
+  std::vector<std::string> sets = kLowFriction;
+  const auto [r, j] = run("overlap", sets);
+  ASSERT_EQ(r.seeds.size(), 1u);
+  const auto& s = r.seeds[0];
+  EXPECT_GT(s.maxOverlapRatio, 0.0);
+  EXPECT_LT(s.maxOverlapRatio, 0.5);
+  EXPECT_GE(s.maxOverlapAngle, 0.0);
+  EXPECT_LE(s.maxOverlapAngle, s.curve.back().angle + 1e-12);
+  EXPECT_EQ(j.at("seeds").at(0).at("max_overlap_ratio").get<double>(), s.maxOverlapRatio);
+  EXPECT_NEAR(j.at("seeds").at(0).at("max_overlap_angle_deg").get<double>(), s.maxOverlapAngle * core::kRadToDeg, 1e-8);
+  const bool above = s.maxOverlapRatio > 0.04;  // the quick box's own threshold
+  EXPECT_EQ(warned(r), above);
+  sets.push_back("/solver/overlap_warning=" + std::to_string(above ? 0.5 : 0.5 * s.maxOverlapRatio));
+  const auto [r2, j2] = run("overlap-other-side", sets);
+  EXPECT_EQ(r2.seeds.at(0).maxOverlapRatio, s.maxOverlapRatio) << "the threshold changes the warning only";
+  EXPECT_EQ(warned(r2), !above);
+  std::printf("largest overlap %.3e of a diameter at %.2f deg (warned at 0.04: %d)\n", s.maxOverlapRatio,
+              s.maxOverlapAngle * core::kRadToDeg, above ? 1 : 0);
 }

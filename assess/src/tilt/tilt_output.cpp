@@ -167,6 +167,8 @@ nlohmann::json TiltResult::toJson() const {
                       {"stopped_early", s.stoppedEarly},
                       {"coarse_steps", s.coarseSteps},
                       {"coarse_rejected_at_deg", s.coarseRejectedAt >= 0 ? deg(s.coarseRejectedAt) : nlohmann::json(nullptr)},
+                      {"max_overlap_ratio", s.maxOverlapRatio},
+                      {"max_overlap_angle_deg", deg(s.maxOverlapAngle)},
                       {"final_angle_deg", s.curve.empty() ? nlohmann::json(nullptr) : deg(s.curve.back().angle)},
                       {"heap_formation", estimateJson(s.angles.heapFormation, s.curve)},
                       {"repose", estimateJson(s.angles.repose, s.curve)},

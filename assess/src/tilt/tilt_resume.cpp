@@ -84,6 +84,8 @@ void writeSeedResult(resume::Out& o, const TiltSeedResult& r) {
   o.flag(r.stoppedEarly);
   o.u64(r.coarseSteps);
   o.f64(r.coarseRejectedAt);
+  o.f64(r.maxOverlapRatio);
+  o.f64(r.maxOverlapAngle);
 }
 
 TiltSeedResult readSeedResult(resume::In& in) {
@@ -110,6 +112,8 @@ TiltSeedResult readSeedResult(resume::In& in) {
   r.stoppedEarly = in.flag();
   r.coarseSteps = in.u64();
   r.coarseRejectedAt = in.f64();
+  r.maxOverlapRatio = in.f64();
+  r.maxOverlapAngle = in.f64();
   return r;
 }
 

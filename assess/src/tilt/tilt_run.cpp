@@ -130,6 +130,8 @@ class SeedRun {
     r.wallSeconds = wallBefore_ + elapsed();
     r.coarseSteps = boundaryCoarseSteps_;
     r.coarseRejectedAt = boundaryCoarseRejectedAt_;
+    r.maxOverlapRatio = boundaryMaxOverlap_;
+    r.maxOverlapAngle = boundaryMaxOverlapAngle_;
     writeSeedResult(o, r);
     for (double v : {mass0_, mMean_, keScale_, com0_.x(), com0_.y(), tiltStart_, reposeAngle_}) o.f64(v);
     o.flag(reposeConfirmed_);
@@ -199,6 +201,7 @@ class SeedRun {
   std::unique_ptr<Saved> boundary_;
   std::size_t boundaryCoarseSteps_ = 0;
   double boundaryCoarseRejectedAt_ = -1.0;
+  double boundaryMaxOverlap_ = 0.0, boundaryMaxOverlapAngle_ = 0.0;
   std::uint64_t contK_ = 1, contN_ = 0;  // continuous: next sample index, steps since the tilt began
   std::uint64_t boundaryK_ = 1, boundaryN_ = 0;
   std::vector<double> frameAngles_;       // deg, the VTK frames written (the .pvd series)
@@ -323,6 +326,8 @@ class SeedRun {
     *boundary_ = save();
     boundaryCoarseSteps_ = out_.coarseSteps;
     boundaryCoarseRejectedAt_ = out_.coarseRejectedAt;
+    boundaryMaxOverlap_ = out_.maxOverlapRatio;
+    boundaryMaxOverlapAngle_ = out_.maxOverlapAngle;
     boundaryK_ = contK_;
     boundaryN_ = contN_;
   }
@@ -572,6 +577,16 @@ class SeedRun {
     return reposeConfirmed_ && p_.stopAfterFailure >= 0.0 && angle_ >= reposeAngle_ + p_.stopAfterFailure - 1e-12;
   }
 
+  /// One DEM step of the tilt at tilt `th` (rad), keeping the largest overlap.
+  void advance(double th, const StepInputs& in) {
+    step(m_, s_, *ws_, in);
+    const double ov = lastStepEvents(m_, *ws_).maxOverlapRatio;
+    if (ov > out_.maxOverlapRatio) {
+      out_.maxOverlapRatio = ov;
+      out_.maxOverlapAngle = th;
+    }
+  }
+
   // ---- continuous: walls turning at the rate, in the inertial frame ----
   void runContinuous() {
     const double rate = p_.rate;
@@ -589,7 +604,7 @@ class SeedRun {
     for (;;) {
       const double t = s_.time + m_.dt - tiltStart_;
       const double th = std::min(angleAt(t), p_.maxAngle);
-      step(m_, s_, *ws_, inputs(th, th < p_.maxAngle ? omegaAt(t) : 0.0, false));
+      advance(th, inputs(th, th < p_.maxAngle ? omegaAt(t) : 0.0, false));
       angle_ = th;
       ++n;
       const bool sampleNow = angle_ >= std::min(static_cast<double>(k) * p_.sampleAngle, p_.maxAngle) - 1e-12;
@@ -617,7 +632,7 @@ class SeedRun {
     for (;;) {
       const double tt = s_.time + m_.dt - t0;
       const double th = tt >= turnTime ? to : from + (to - from) * tt / turnTime;
-      step(m_, s_, *ws_, inputs(th, 0.0, true));
+      advance(th, inputs(th, 0.0, true));
       angle_ = th;
       ++n;
       if (n % probeEvery_ == 0) probe();
@@ -627,7 +642,7 @@ class SeedRun {
     const double h0 = s_.time;
     settled = false;
     for (n = 0;; ++n) {
-      step(m_, s_, *ws_, inputs(to, 0.0, true));
+      advance(to, inputs(to, 0.0, true));
       if ((n + 1) % probeEvery_ == 0) {
         const double rel = probe();
         const double held = s_.time - h0;
@@ -897,6 +912,15 @@ TiltResult runTilt(const TiltRequest& req, ProgressSink& progress, const CancelT
     throw Cancelled{};
   }
   for (auto& d : done) r.seeds.push_back(std::move(*d));
+  const double limit = model->spec.solver.overlapWarning;
+  for (const auto& s : r.seeds)
+    if (s.maxOverlapRatio > limit) {
+      r.warnings.push_back("seed " + std::to_string(s.seed) + ": max overlap " + detail::printNum(100.0 * s.maxOverlapRatio, "%.3g") +
+                           " % of a diameter at a tilt of " + detail::printNum(s.maxOverlapAngle * kRadToDeg, "%.4g") +
+                           " deg, above /solver/overlap_warning (" + detail::printNum(100.0 * limit) +
+                           " %): the contacts are too soft for this load, or the time step too large");
+      progress.warning(r.warnings.back());
+    }
   summarizeTilt(r);
   if (!req.outDir.empty()) writeTiltOutputs(r, req.outDir);
   // Complete: a checkpoint left from an interrupted run is spent.

@@ -165,6 +165,8 @@ TiltResult tiltResultFromJson(const nlohmann::json& j) {
       s.steps = sj.value("steps", std::uint64_t{0});
       s.wallSeconds = sj.value("wall_seconds", 0.0);
       s.stoppedEarly = sj.value("stopped_early", false);
+      s.maxOverlapRatio = sj.value("max_overlap_ratio", 0.0);
+      s.maxOverlapAngle = sj.value("max_overlap_angle_deg", 0.0) * kDegToRad;
       auto est = [&](const char* name, AngleEstimate& e) {
         const auto& ej = sj.at(name);
         e.found = ej.value("found", false);

@@ -255,6 +255,10 @@ struct TiltSeedResult {
   bool stoppedEarly = false;          ///< stopped stopAfterFailure past the repose angle
   std::size_t coarseSteps = 0;        ///< coarse steps kept (step-and-relax, coarse_step_deg)
   double coarseRejectedAt = -1.0;     ///< rad: the tilt from which fine steps took over (-1: never)
+  /// The largest particle overlap over the tilt (pair or grain on a wall) / the smaller
+  /// diameter, and the tilt when it happened (rad); the fill is not included.
+  double maxOverlapRatio = 0.0;
+  double maxOverlapAngle = 0.0;
 };
 
 struct TiltResult {
