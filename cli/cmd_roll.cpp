@@ -160,7 +160,7 @@ int runRoll(const po::variables_map& vm) {
               static_cast<unsigned long long>(s.steps), s.timeStep, r.wallSeconds);
   std::printf("result    %s\n", (std::filesystem::path(args.outDir) / "result.json").string().c_str());
   std::fflush(stdout);
-  for (const auto& w : r.warnings) std::fprintf(stderr, "bulkshift: warning: %s\n", w.c_str());
+  // r.warnings were printed as they arose (the progress sink's warning lines), as the tilt's.
   if (!args.jsonPath.empty()) writeJsonFile(args.jsonPath, r.toJson());
   return kExitOk;
 }

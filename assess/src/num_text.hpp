@@ -17,4 +17,12 @@ inline std::string printNum(double x, const char* format = "%g", const char* non
   return b;
 }
 
+/// The warning of a run whose largest overlap `ratio` (of a diameter) passed the solver's
+/// `limit`; `where` says when it happened ("at t = 1.2 s").
+inline std::string overlapWarningText(double ratio, const std::string& where, double limit) {
+  return "max overlap " + printNum(100.0 * ratio, "%.3g") + " % of a diameter " + where +
+         ", above /solver/overlap_warning (" + printNum(100.0 * limit) +
+         " %): the contacts are too soft for this load, or the time step too large";
+}
+
 }  // namespace bulkshift::assess::detail

@@ -11,6 +11,7 @@
 
 #include "bulkshift/assess/roll.hpp"
 #include "small_hold.hpp"
+#include "validation_util.hpp"
 
 using namespace bulkshift;
 using namespace bulkshift::assess;
@@ -86,33 +87,25 @@ TEST(RollCoupled, ImmovableGranularCargoGivesTheFrozenRoll) {
   EXPECT_LT((gran.samples.back().cargoCom - gran.samples.front().cargoCom).norm(), 5e-5);
   EXPECT_LT(gran.energyResidualFraction, 0.01);
 
-  // The largest overlap the run reports (RollSeries::maxOverlapRatio), against the model's
-  // own Hertz law for a grain on the floor. Below: the floor carries the bed's weight, so its
-  // most loaded contact carries at least the mean, well over one grain's weight (the bed is
-  // about 6 grains deep), and the overlap of the lightest grain under its own weight is a
-  // lower bound. Above: no contact of a bed rolling 3-6 deg carries the whole cargo's weight
-  // (about 150 grains); if one did, the bed would be held up by a single contact. The ratio
-  // is the overlap over the smaller diameter; the bound above takes the softest case, two of
-  // the smallest grains (effective radius r_min / 2).
-  const core::Model& model = *g.model;
-  const core::PairParams& wallLaw = model.wallTable.at(0);
+  // The largest overlap the run reports (RollSeries::maxOverlapRatio), against the static
+  // Hertz overlap 4/3 E* sqrt(R*) xi^1.5 = W (validation_util.hpp). Below: the floor carries
+  // the bed's weight, so its most loaded contact carries at least the mean, well over one
+  // grain's weight (the bed is about 6 grains deep), and the overlap of the lightest grain
+  // under its own weight on the floor is a lower bound. Above: no contact of a bed rolling
+  // 3-6 deg carries the whole cargo's weight (about 150 grains); if one did, the bed would be
+  // held up by a single contact. The ratio is the overlap over the smaller diameter; the
+  // bound above takes the softest case, two of the smallest grains (R* = r_min / 2). The walls
+  // and the grains are the same material here.
+  const core::MaterialSpec& mat = validation::smallHoldWorld(5.0, 1.0).materials.at(0);
+  const double eStar = validation::effectiveModulus(mat.youngsModulus, mat.poissonRatio, mat.youngsModulus, mat.poissonRatio);
   double mMin = 1e300, mTotal = 0.0, rMin = 1e300;
   for (std::size_t k = 0; k < g.state.size(); ++k) {
     mMin = std::min(mMin, 1.0 / g.state.invMass[k]);
     mTotal += 1.0 / g.state.invMass[k];
     rMin = std::min(rMin, g.state.radius[k]);
   }
-  const core::PairParams& pairLaw = model.pair(0, 0);
-  auto overlapUnder = [&](const core::PairParams& law, double force, double rStar, double m) {  // Hertz, bisection
-    double lo = 0.0, hi = 2.0 * rStar;
-    for (int it = 0; it < 200; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      (core::normalElasticForce(core::NormalLaw::Hertz, law, mid, rStar, m) < force ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
-  };
-  const double lower = overlapUnder(wallLaw, mMin * kG, rMin, mMin) / (2.0 * rMin);
-  const double upper = overlapUnder(pairLaw, mTotal * kG, 0.5 * rMin, 0.5 * mMin) / (2.0 * rMin);
+  const double lower = validation::hertzStaticOverlap(eStar, rMin, mMin * kG) / (2.0 * rMin);
+  const double upper = validation::hertzStaticOverlap(eStar, 0.5 * rMin, mTotal * kG) / (2.0 * rMin);
   std::printf("largest overlap %.3e of a diameter at t = %.3f s; bounds %.3e (lightest grain's weight) - %.3e (the "
               "whole bed's weight)\n",
               gran.maxOverlapRatio, gran.maxOverlapTime, lower, upper);

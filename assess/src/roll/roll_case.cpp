@@ -621,9 +621,8 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
     res.flow = cargoFlow(res.halfCycles, req.flowShiftDiameters * gran.model->dMean);
     const double limit = gran.model->spec.solver.overlapWarning;
     if (res.series.maxOverlapRatio > limit)
-      warn("max overlap " + detail::printNum(100.0 * res.series.maxOverlapRatio, "%.3g") + " % of a diameter at t = " +
-           detail::printNum(res.series.maxOverlapTime, "%.4g") + " s, above /solver/overlap_warning (" +
-           detail::printNum(100.0 * limit) + " %): the contacts are too soft for this load, or the time step too large");
+      warn(detail::overlapWarningText(res.series.maxOverlapRatio,
+                                      "at t = " + detail::printNum(res.series.maxOverlapTime, "%.4g") + " s", limit));
   }
 
   if (req.criticalAmplitude) {

@@ -915,10 +915,10 @@ TiltResult runTilt(const TiltRequest& req, ProgressSink& progress, const CancelT
   const double limit = model->spec.solver.overlapWarning;
   for (const auto& s : r.seeds)
     if (s.maxOverlapRatio > limit) {
-      r.warnings.push_back("seed " + std::to_string(s.seed) + ": max overlap " + detail::printNum(100.0 * s.maxOverlapRatio, "%.3g") +
-                           " % of a diameter at a tilt of " + detail::printNum(s.maxOverlapAngle * kRadToDeg, "%.4g") +
-                           " deg, above /solver/overlap_warning (" + detail::printNum(100.0 * limit) +
-                           " %): the contacts are too soft for this load, or the time step too large");
+      r.warnings.push_back("seed " + std::to_string(s.seed) + ": " +
+                           detail::overlapWarningText(s.maxOverlapRatio,
+                                                      "at a tilt of " + detail::printNum(s.maxOverlapAngle * kRadToDeg, "%.4g") + " deg",
+                                                      limit));
       progress.warning(r.warnings.back());
     }
   summarizeTilt(r);
