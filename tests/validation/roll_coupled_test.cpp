@@ -96,7 +96,8 @@ TEST(RollCoupled, ImmovableGranularCargoGivesTheFrozenRoll) {
   // held up by a single contact. The ratio is the overlap over the smaller diameter; the
   // bound above takes the softest case, two of the smallest grains (R* = r_min / 2). The walls
   // and the grains are the same material here.
-  const core::MaterialSpec& mat = validation::smallHoldWorld(5.0, 1.0).materials.at(0);
+  // A copy: the world is a temporary.
+  const core::MaterialSpec mat = validation::smallHoldWorld(5.0, 1.0).materials.at(0);
   const double eStar = validation::effectiveModulus(mat.youngsModulus, mat.poissonRatio, mat.youngsModulus, mat.poissonRatio);
   double mMin = 1e300, mTotal = 0.0, rMin = 1e300;
   for (std::size_t k = 0; k < g.state.size(); ++k) {
