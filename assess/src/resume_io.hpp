@@ -26,7 +26,7 @@
 namespace bulkshift::assess::resume {
 
 inline constexpr char kMagic[16] = {'B', 'U', 'L', 'K', 'S', 'H', 'I', 'F', 'T', '-', 'R', 'E', 'S', 'U', 'M', 'E'};
-/// 2 (2026-12-23): a roll's series carries its largest overlap and when it happened.
+/// 2 (2026-12-23): a roll's series and each tilt seed carry their largest overlap and when it happened.
 inline constexpr std::uint32_t kVersion = 2;
 /// The file name in the output folder.
 inline constexpr const char* kFileName = "resume.bin";
