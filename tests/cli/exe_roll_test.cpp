@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -202,6 +204,51 @@ TEST(ExeRoll, SigintCancels) {
   const Outcome r = s.run({"roll", "case.json", "--out", "out", "--duration", "100"}, 1.0);
   EXPECT_EQ(r.code, 130) << r.err;
   EXPECT_FALSE(fs::exists(s.dir() / "out/result.json"));
+}
+
+// A sweep's table carries each granular case's largest overlap (the check that the contacts
+// were stiff enough for the load, docs/roll.md), read from the case's result.json: the same
+// number in sweep.json, to 4 significant digits in sweep.csv; empty (null) for a frozen cargo,
+// which has no contacts.
+TEST(ExeSweep, TableCarriesEachGranularCasesLargestOverlap) {
+  Sandbox s;
+  s.write("vessel.json", kTinyVessel);
+  s.write("case.json", kTinyCase);
+  const Outcome r = s.run({"sweep", "case.json", "--omega", "4.0", "--amplitude", "0.01", "--cargo", "frozen,granular",
+                           "--out", "sw"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto g = nlohmann::json::parse(slurp(s.dir() / "sw/cases/granular_A0.01_w4/result.json"));
+  const double ov = g["max_overlap_ratio"].get<double>();
+  ASSERT_GT(ov, 0.0);
+  const std::string csv = slurp(s.dir() / "sw/sweep.csv");
+  const std::size_t eol = csv.find('\n');
+  ASSERT_NE(eol, std::string::npos);
+  const std::string header = csv.substr(0, eol);
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "max_overlap_ratio") << header;
+  char want[32];
+  std::snprintf(want, sizeof want, ",%.4g\n", ov);
+  int frozen = 0, granular = 0;
+  for (std::size_t a = eol + 1, b; (b = csv.find('\n', a)) != std::string::npos; a = b + 1) {
+    const std::string line = csv.substr(a, b - a + 1);
+    if (line.rfind("granular,", 0) == 0) {
+      ++granular;
+      EXPECT_EQ(line.substr(line.size() - std::strlen(want)), want) << line;
+    } else {
+      ++frozen;
+      EXPECT_EQ(line.substr(line.size() - 2), ",\n") << line;
+    }
+  }
+  EXPECT_EQ(frozen, 1);
+  EXPECT_EQ(granular, 1);
+  const auto j = nlohmann::json::parse(slurp(s.dir() / "sw/sweep.json"));
+  for (const auto& c : j["cases"]) {
+    if (c["cargo"] == "granular") {
+      EXPECT_EQ(c["max_overlap_ratio"].get<double>(), ov);
+      EXPECT_EQ(c["max_overlap_time_s"].get<double>(), g["max_overlap_time_s"].get<double>());
+    } else {
+      EXPECT_TRUE(c["max_overlap_ratio"].is_null()) << c.dump();
+    }
+  }
 }
 
 TEST(ExeSweep, ParallelResumableAndIndependentOfJobs) {
