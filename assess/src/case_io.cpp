@@ -1139,6 +1139,15 @@ CaseSpec parseCase(const nlohmann::json& doc, const std::string& file, const std
                      "a time step <= the stability limit t_c/2 = " + detail::formatNumber(limit) +
                          " s (t_c: the contact time; 0 chooses the step automatically)",
                      &doc.at("solver").at("time_step_s"));
+    } else if (model && model->dt > 0.5 * model->timeStep.contactTime) {
+      // The same limit for a step given as a fraction of t_c (the Rayleigh cap did not
+      // bring it below t_c/2): only a fraction below 2 gets here.
+      rep.expected("/solver/contact_time_fraction",
+                   "a fraction >= 2, the stability limit t_c/2 (the step is t_c / this; t_c = " +
+                       detail::formatNumber(model->timeStep.contactTime) + " s)",
+                   doc.contains("solver") && doc["solver"].is_object() && doc["solver"].contains("contact_time_fraction")
+                       ? &doc["solver"]["contact_time_fraction"]
+                       : nullptr);
     }
     if (model && model->timeStep.viscousTangentialRatio > 2.0) {
       // The seed's viscous tangential law: the explicit dashpot cannot damp at this step.

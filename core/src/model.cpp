@@ -190,16 +190,20 @@ std::shared_ptr<const Model> compile(const WorldSpec& spec, Diagnostics* warning
                                    spec.materials[pm].poissonRatio);
     dtAuto = std::min(dtAuto, sv.rayleighFraction * ts.rayleighTime);
   }
-  if (sv.timeStep > 0.0) {
-    ts.userSet = true;
-    ts.chosen = sv.timeStep;
-    ts.unsafe = sv.timeStep > ts.contactTime / 20.0 || (ts.rayleighTime > 0 && sv.timeStep > 0.4 * ts.rayleighTime);
-    if (ts.unsafe && warnings)
-      warnings->warning("/solver/time_step_s", "time step " + num(sv.timeStep) + " s is above the safe limit (t_c/20 = " +
-                                                 num(ts.contactTime / 20.0) + " s, 0.4 Rayleigh time = " +
-                                                 num(0.4 * ts.rayleighTime) + " s); the run may be inaccurate or blow up");
-  } else {
-    ts.chosen = dtAuto;
+  ts.userSet = sv.timeStep > 0.0;
+  ts.chosen = ts.userSet ? sv.timeStep : dtAuto;
+  // The safe limit: the coarsest step validated here (t_c/15 at the reference impact speed:
+  // docs/validation.md, "Time step and stiffness"), or 0.4 of the Rayleigh time. The same for
+  // a step given outright and for one given as a fraction of t_c (or of the Rayleigh time).
+  ts.unsafe = ts.chosen > ts.contactTime / kSafeContactTimeFraction ||
+              (ts.rayleighTime > 0 && ts.chosen > 0.4 * ts.rayleighTime);
+  if (ts.unsafe && warnings) {
+    const char* path = ts.userSet ? "/solver/time_step_s"
+                       : ts.chosen > ts.contactTime / kSafeContactTimeFraction ? "/solver/contact_time_fraction"
+                                                                                : "/solver/rayleigh_fraction";
+    warnings->warning(path, "time step " + num(ts.chosen) + " s is above the safe limit (t_c/15 = " +
+                                num(ts.contactTime / kSafeContactTimeFraction) + " s, 0.4 Rayleigh time = " +
+                                num(0.4 * ts.rayleighTime) + " s); the run may be inaccurate or blow up");
   }
   m->dt = ts.chosen;
   // The explicit viscous tangential dashpot: gamma_s dt / m_t, m_t with the rotation of

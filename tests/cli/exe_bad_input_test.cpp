@@ -78,6 +78,7 @@ const std::vector<BadInput> kCatalogue = {
   {"case/polygon_bowtie_interior.json",   {"pour", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /container/interior_m: expected a simple polygon with a non-zero area"},
   {"case/particles_larger_than_hold.json",{"pour", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /particles/size: expected particles smaller than the container (0.03 m x 0.04 m), got a largest diameter of 0.06 m"},
   {"case/time_step_above_stability.json", {"pour", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /solver/time_step_s: expected a time step <= the stability limit t_c/2 = "},
+  {"case/contact_time_fraction_above_stability.json", {"pour", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /solver/contact_time_fraction: expected a fraction >= 2, the stability limit t_c/2 (the step is t_c / this; t_c = "},
   {"case/gravity_zero.json",              {"pour", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /gravity_m_s2: expected a non-zero vector [gx, gy], got [0,0]"},
   {"case/gravity_nan_string.json",        {"pour", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /gravity_m_s2: expected a point [x, y] of two numbers, got [\"NaN\",-9.81]"},
   {"case/gravity_huge_exponent.json",     {"pour", "{IN}", "--out", "{OUT}"}, 2, "{IN}: invalid JSON at line 18, column 22: number overflow parsing '-1e999'"},

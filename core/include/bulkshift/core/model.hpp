@@ -53,13 +53,18 @@ struct Segment {
   int polyline = 0;    ///< index of the polyline it belongs to
 };
 
+/// The coarsest step validated, as a fraction of the Hertz contact time at the reference
+/// impact speed: t_c/15 (the granular roll's; docs/validation.md, "Time step and stiffness").
+/// A step above t_c / this, given outright or as a fraction, is warned about as unsafe.
+constexpr double kSafeContactTimeFraction = 15.0;
+
 /// Time-step analysis, s.
 struct TimeStepInfo {
   double contactTime = 0.0;     ///< shortest t_c at impactSpeed over particle and wall pairs
   double rayleighTime = 0.0;    ///< 0 when no Young's modulus is given (raw coefficients)
   double chosen = 0.0;
   bool userSet = false;
-  bool unsafe = false;          ///< user dt above t_c/20 or 0.4 Rayleigh time
+  bool unsafe = false;          ///< dt above t_c/kSafeContactTimeFraction or 0.4 Rayleigh time
   /// The seed's viscous tangential law with a raw gamma_s: gamma_s dt / m_t for the smallest
   /// particle, the worse of a particle pair and a particle on a wall (m_t: the effective mass
   /// of the tangential motion, rotation included: 1/m_t = sum of 1/m + r^2/I over the bodies).
