@@ -226,10 +226,10 @@ TEST(Compile, UnsafeUserTimeStepIsWarned) {
   EXPECT_EQ(warn.items[0].path, "/solver/time_step_s");
 }
 
-// The same safe limit for a step given as a fraction of t_c: t_c/15 is the coarsest step
-// validated (the granular roll's), so 15 is quiet and 14 is warned, at the fraction's path.
+// The same safe limit for a step given as a fraction of t_c: t_c/20, so 20 is quiet and 19
+// is warned, at the fraction's path.
 TEST(Compile, UnsafeContactTimeFractionIsWarned) {
-  for (double fraction : {15.0, 14.0}) {
+  for (double fraction : {20.0, 19.0}) {
     WorldSpec w = smallWorld();
     w.solver.contactTimeFraction = fraction;
     w.solver.rayleighFraction = 1.0;  // so that t_c, not the Rayleigh time, sets the step
@@ -238,8 +238,8 @@ TEST(Compile, UnsafeContactTimeFractionIsWarned) {
     EXPECT_NEAR(m->dt, m->timeStep.contactTime / fraction, 1e-15 * m->dt) << fraction;
     const bool warned = std::any_of(warn.items.begin(), warn.items.end(),
                                     [](const auto& d) { return d.path == "/solver/contact_time_fraction"; });
-    EXPECT_EQ(m->timeStep.unsafe, fraction < 15.0) << fraction;
-    EXPECT_EQ(warned, fraction < 15.0) << fraction;
+    EXPECT_EQ(m->timeStep.unsafe, fraction < 20.0) << fraction;
+    EXPECT_EQ(warned, fraction < 20.0) << fraction;
   }
 }
 

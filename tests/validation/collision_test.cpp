@@ -110,9 +110,10 @@ TEST(Collision, HertzRestitutionAtTwiceTheDefaultStep) {
   RecordProperty("worst_relative_e_error_tc25", std::to_string(worst));
 }
 
-// (a'') The step of the granular roll, t_c/15 (examples/paper-barge/roll.json; docs/roll.md,
-// "Time step of the granular roll"), at the restitution of its material (default.json,
-// e = 0.8), Hertz, particle-particle and particle-wall. As in the roll, the step is fixed by
+// (a'') The coarser step compared for the granular roll, t_c/15 (docs/roll.md, "Time step of
+// the granular roll": it kept the roll response but not the cargo's net shift, so
+// examples/paper-barge/roll.json keeps t_c/25), at the restitution of the roll's material
+// (default.json, e = 0.8), Hertz, particle-particle and particle-wall. As in the roll, the step is fixed by
 // the contact time at the reference impact speed, /solver/impact_speed_m_s = 1 m/s, and the
 // grains strike at the speeds the roll has: up to about 0.4 m/s, the impact whose Hertz
 // overlap is the run's largest, 1.2-1.25 % of a diameter (docs/roll.md), so their contacts

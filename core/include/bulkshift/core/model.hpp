@@ -53,10 +53,11 @@ struct Segment {
   int polyline = 0;    ///< index of the polyline it belongs to
 };
 
-/// The coarsest step validated, as a fraction of the Hertz contact time at the reference
-/// impact speed: t_c/15 (the granular roll's; docs/validation.md, "Time step and stiffness").
-/// A step above t_c / this, given outright or as a fraction, is warned about as unsafe.
-constexpr double kSafeContactTimeFraction = 15.0;
+/// The safe limit of the step, as a fraction of the Hertz contact time at the reference
+/// impact speed: t_c/20. A step above t_c / this, given outright or as a fraction, is warned
+/// about as unsafe (docs/validation.md, "Time step and stiffness": t_c/15 kept the granular
+/// roll's response but not its cargo shift).
+constexpr double kSafeContactTimeFraction = 20.0;
 
 /// Time-step analysis, s.
 struct TimeStepInfo {
