@@ -126,7 +126,7 @@ TEST(Collision, HertzRestitutionAtTwiceTheDefaultStep) {
 // in 15.4 steps and the error is larger, about 1.1 %: bounded here at 1.5 %, printed, and
 // not a speed the roll reaches. An O(dt) defect such as a dashpot at the half-step velocity
 // would add several % everywhere.
-TEST(Collision, HertzRestitutionAtTheRollStep) {
+TEST(Collision, HertzRestitutionAtAFifteenthOfTc) {
   const double d = 3.0e-3, e = 0.8;
   double worst = 0.0;
   for (double v : {0.01, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 1.0}) {
