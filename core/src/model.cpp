@@ -195,14 +195,15 @@ std::shared_ptr<const Model> compile(const WorldSpec& spec, Diagnostics* warning
   // The safe limit: t_c/20 at the reference impact speed (docs/validation.md, "Time step and
   // stiffness"), or 0.4 of the Rayleigh time. The same for a step given outright and for one
   // given as a fraction of t_c (or of the Rayleigh time).
-  ts.unsafe = ts.chosen > ts.contactTime / kSafeContactTimeFraction ||
-              (ts.rayleighTime > 0 && ts.chosen > 0.4 * ts.rayleighTime);
+  const double tcLimit = ts.contactTime / kSafeContactTimeFraction;
+  const bool aboveTc = ts.chosen > tcLimit;
+  ts.unsafe = aboveTc || (ts.rayleighTime > 0 && ts.chosen > 0.4 * ts.rayleighTime);
   if (ts.unsafe && warnings) {
     const char* path = ts.userSet ? "/solver/time_step_s"
-                       : ts.chosen > ts.contactTime / kSafeContactTimeFraction ? "/solver/contact_time_fraction"
-                                                                                : "/solver/rayleigh_fraction";
-    warnings->warning(path, "time step " + num(ts.chosen) + " s is above the safe limit (t_c/" + num(kSafeContactTimeFraction) + " = " +
-                                num(ts.contactTime / kSafeContactTimeFraction) + " s, 0.4 Rayleigh time = " +
+                       : aboveTc  ? "/solver/contact_time_fraction"
+                                  : "/solver/rayleigh_fraction";
+    warnings->warning(path, "time step " + num(ts.chosen) + " s is above the safe limit (t_c/" + num(kSafeContactTimeFraction) +
+                                " = " + num(tcLimit) + " s, 0.4 Rayleigh time = " +
                                 num(0.4 * ts.rayleighTime) + " s); the run may be inaccurate or blow up");
   }
   m->dt = ts.chosen;
