@@ -127,8 +127,10 @@ int runRoll(const po::variables_map& vm) {
     std::printf("CAPSIZED at t = %.3f s (|phi| passed %s deg)\n", s.capsizeTime, deg(r.limitAngle).c_str());
   else
     std::printf("no capsize\n");
-  std::printf("cargo CoM shift (%.4g, %.4g) m, heel it leaves %s deg, moving fraction %.3f\n", x.comShift.x(),
-              x.comShift.y(), r.residual.found ? deg(r.residual.heel).c_str() : "(none below the limit)", x.movingFraction);
+  std::printf("cargo CoM shift (%.4g, %.4g) m (mean over %.4g-%.4g s; swing %.3g mm across), heel it leaves %s deg, "
+              "moving fraction %.3f\n",
+              x.comShift.x(), x.comShift.y(), x.comShiftFrom, x.windowEnd, x.comSwing.x() * 1e3,
+              r.residual.found ? deg(r.residual.heel).c_str() : "(none below the limit)", x.movingFraction);
   if (const auto& f = r.flow) {
     const std::string held = f->heldToRoll ? "held to " + deg(*f->heldToRoll) + " deg" : "no half-cycle held";
     if (f->onsetRoll)

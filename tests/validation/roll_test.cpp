@@ -362,3 +362,51 @@ TEST(RollFlow, AnElasticGiveIsNotFlow) {
   EXPECT_EQ(c.flowing, 3);
   // Taken at the crests instead, the same give would read as 4 mm of flow each half-cycle.
 }
+
+// The cargo's net shift (RollResponse::comShift) is its CoM averaged over the last whole wave
+// period, not the CoM at the last instant. Synthetic series: phi = 20 deg sin(w t), w = 4.4
+// rad/s, sampled every 0.01 s as a run is, for 20 s; the cargo CoM across the hold takes a
+// permanent step D = -1.2 mm at 5 s and swings by c = 1 mm about it at the roll frequency, at
+// a phase of its own (the barge's bed swings by about 2 mm peak to peak at 20 deg:
+// docs/roll.md, "The cargo's net shift").
+TEST(RollResponse, NetShiftIsTheCoMOverTheLastPeriodNotAnInstant) {
+  const double w = 4.4, dt = 0.01, a = 20.0 * kDegToRad, c = 1.0e-3, D = -1.2e-3, y0 = -0.05;
+  auto series = [&](double tEnd) {
+    RollSeries s;
+    for (int k = 0; k * dt <= tEnd + 1e-9; ++k) {
+      const double t = k * dt;
+      RollSample q;
+      q.t = t;
+      q.phi = a * std::sin(w * t);
+      q.cargoCom = {(t >= 5.0 ? D : 0.0) + c * std::sin(w * t + 0.7) - c * std::sin(0.7), y0};
+      s.samples.push_back(q);
+    }
+    s.maxAbsRoll = a;
+    return s;
+  };
+  const RollSeries s = series(20.0);
+  const RollResponse r = analyseResponse(s, w, SteadyStateRule{});
+  const double period = 2.0 * kPi / w;
+  // The interval is the samples within the last period: it starts at the first sample at or
+  // after tEnd - P.
+  EXPECT_GE(r.comShiftFrom, 20.0 - period - 1e-9);
+  EXPECT_LT(r.comShiftFrom, 20.0 - period + dt);
+  // The mean of the swing over an interval within dt of its period is within c dt / P
+  // (7.0e-6 m) of zero, and the trapezoid rule adds c (w dt)^2 / 12 (1.6e-7 m): 1e-5 m.
+  EXPECT_NEAR(r.comShift.x(), D - c * std::sin(0.7), 1e-5);
+  EXPECT_NEAR(r.comShift.y(), 0.0, 1e-15);
+  // The swing's peak to peak is 2c; sampling misses a crest by at most w dt in phase,
+  // c (w dt)^2 / 2 = 1e-6 m at each end: 2.5e-6 m.
+  EXPECT_NEAR(r.comSwing.x(), 2.0 * c, 2.5e-6);
+  EXPECT_NEAR(r.comSwing.y(), 0.0, 1e-15);
+  // The instant at the end would be off the net shift by c sin(w 20 + 0.7) (0.67 mm here):
+  // the measure the test guards against.
+  const double instant = s.samples.back().cargoCom.x() - s.samples.front().cargoCom.x();
+  EXPECT_GT(std::abs(instant - (D - c * std::sin(0.7))), 0.5 * c);
+  // A run shorter than a period has no period to average over: the end minus the start, and
+  // the interval is the end alone.
+  const RollSeries shortRun = series(1.0);
+  const RollResponse rs = analyseResponse(shortRun, w, SteadyStateRule{});
+  EXPECT_DOUBLE_EQ(rs.comShiftFrom, shortRun.samples.back().t);
+  EXPECT_DOUBLE_EQ(rs.comShift.x(), shortRun.samples.back().cargoCom.x() - shortRun.samples.front().cargoCom.x());
+}

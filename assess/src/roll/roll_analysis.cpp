@@ -61,6 +61,37 @@ std::vector<SpectrumPeak> spectrumPeaks(const std::vector<double>& xIn, double d
   return peaks;
 }
 
+namespace {
+
+/// The cargo CoM (hull axes) averaged over the last whole wave period of the series (the
+/// trapezoid rule over the samples in it), minus the CoM at the start; `from` is where the
+/// interval starts and `swing` the CoM's peak-to-peak range over it. Without a whole period
+/// (or a wave), the end minus the start, from = the end, swing = 0.
+Vec2 netComShift(const RollSeries& s, double omega, double& from, Vec2& swing) {
+  const auto& q = s.samples;
+  const Vec2 c0 = q.front().cargoCom;
+  const double tEnd = q.back().t;
+  from = tEnd;
+  swing = Vec2::Zero();
+  if (!(omega > 0.0)) return q.back().cargoCom - c0;
+  const double t0 = tEnd - 2.0 * kPi / omega;
+  if (t0 < q.front().t) return q.back().cargoCom - c0;
+  std::size_t k0 = q.size() - 1;
+  while (k0 > 0 && q[k0 - 1].t >= t0 - 1e-12) --k0;
+  if (k0 + 1 >= q.size()) return q.back().cargoCom - c0;
+  Vec2 sum = Vec2::Zero(), lo = q[k0].cargoCom, hi = q[k0].cargoCom;
+  for (std::size_t k = k0 + 1; k < q.size(); ++k) {
+    sum += 0.5 * (q[k - 1].cargoCom + q[k].cargoCom) * (q[k].t - q[k - 1].t);
+    lo = lo.cwiseMin(q[k].cargoCom);
+    hi = hi.cwiseMax(q[k].cargoCom);
+  }
+  from = q[k0].t;
+  swing = hi - lo;
+  return sum / (tEnd - from) - c0;
+}
+
+}  // namespace
+
 RollResponse analyseResponse(const RollSeries& s, double omega, const SteadyStateRule& rule) {
   RollResponse r;
   r.maxAbsRoll = s.maxAbsRoll;
@@ -106,7 +137,7 @@ RollResponse analyseResponse(const RollSeries& s, double omega, const SteadyStat
   const double dtS = (s.samples.back().t - s.samples.front().t) / static_cast<double>(s.samples.size() - 1);
   // Samples are uniform except the last (capsize or the end); the spectrum uses them as uniform.
   r.peaks = spectrumPeaks(phi, dtS, 3, 0.1);
-  r.comShift = s.samples.back().cargoCom - s.samples.front().cargoCom;
+  r.comShift = netComShift(s, omega, r.comShiftFrom, r.comSwing);
   r.valid = cycles >= 2 && !s.capsized;
   return r;
 }

@@ -63,6 +63,8 @@ nlohmann::json RollResult::toJson() const {
   j["dominant_frequencies_rad_per_s"] = f;
   j["dominant_frequency_amplitudes_deg"] = fa;
   j["cargo_com_shift_m"] = {rr.comShift.x(), rr.comShift.y()};
+  j["cargo_com_shift_window_s"] = {rr.comShiftFrom, rr.windowEnd};
+  j["cargo_com_swing_m"] = {rr.comSwing.x(), rr.comSwing.y()};
   j["shift_heel_deg"] = residual.found ? deg(residual.heel) : json(nullptr);
   j["moving_fraction"] = rr.movingFraction;
   if (flow) {

@@ -300,7 +300,14 @@ struct RollResponse {
   double maxAbsRoll = 0.0;          ///< rad: max |phi| over the run (transient included)
   double bias = 0.0;                ///< rad: mean phi over the window
   std::vector<SpectrumPeak> peaks;  ///< dominant first
-  core::Vec2 comShift{0, 0};        ///< m, cargo CoM at the end minus at the start, hull axes
+  /// m, hull axes: the cargo's net shift, its CoM averaged over the last whole wave period
+  /// [comShiftFrom, windowEnd] minus its CoM at the start. Within a period the CoM swings
+  /// with the bed's elastic give and the surface layer's slosh, and one instant would carry
+  /// that swing. A run shorter than a period (or without a wave) gives the end minus the start,
+  /// and comShiftFrom = windowEnd.
+  core::Vec2 comShift{0, 0};
+  double comShiftFrom = 0.0;        ///< s, start of the interval comShift averages over
+  core::Vec2 comSwing{0, 0};        ///< m, the CoM's peak-to-peak range (x, y) over that interval
   double movingFraction = 0.0;      ///< mean over the window
   double shiftHeel = 0.0;           ///< rad, the static heel the shift leaves (from M1)
   bool valid = false;               ///< false: the window is too short (capsize early)
