@@ -55,8 +55,8 @@ struct Segment {
 
 /// The safe limit of the step, as a fraction of the Hertz contact time at the reference
 /// impact speed: t_c/20. A step above t_c / this, given outright or as a fraction, is warned
-/// about as unsafe (docs/validation.md, "Time step and stiffness": t_c/15 kept the granular
-/// roll's response but not its cargo shift).
+/// about as unsafe (docs/validation.md, "Time step and stiffness": at t_c/15 the restitution
+/// of a 1 m/s Hertz impact is 1.06 % off, past the 1 % bound).
 constexpr double kSafeContactTimeFraction = 20.0;
 
 /// Time-step analysis, s.
