@@ -9,6 +9,7 @@
 #include "bulkshift/assess/case_io.hpp"
 #include "bulkshift/assess/roll.hpp"
 #include "bulkshift/core/diagnostics.hpp"
+#include "bulkshift/core/model.hpp"
 #include "bulkshift/core/vec.hpp"
 #include "cli_util.hpp"
 #include "commands.hpp"
@@ -156,8 +157,12 @@ int runRoll(const po::variables_map& vm) {
       std::printf("M3: no capsize up to %.4g m at %g rad/s (%d runs)\n", req.critical.aMax, r.critical->omega,
                   r.critical->runs);
   }
-  if (s.granular)
+  if (s.granular) {
     std::printf("largest overlap %.3g %% of a diameter at t = %.4g s\n", 100.0 * s.maxOverlapRatio, s.maxOverlapTime);
+    if (s.maxApproachSpeed > 0.0)
+      std::printf("fastest approach %.3g m/s at t = %.4g s: its contact lasts %.3g steps (safe: %g)\n", s.maxApproachSpeed,
+                  s.maxApproachTime, s.fastestContactSteps, core::kSafeContactTimeFraction);
+  }
   std::printf("energy residual %.3g of the work put in; %llu steps of %.3g s, %.1f s\n", s.energyResidualFraction,
               static_cast<unsigned long long>(s.steps), s.timeStep, r.wallSeconds);
   std::printf("result    %s\n", (std::filesystem::path(args.outDir) / "result.json").string().c_str());

@@ -152,10 +152,11 @@ int runTilt(const po::variables_map& vm) {
   }
   for (const auto& s : r.seeds)
     std::printf("seed %llu: %zu particles, tilted to %s deg%s, %llu steps, %.1f s; largest overlap %.3g %% of a diameter "
-                "at %s deg\n",
+                "at %s deg; fastest approach %.3g m/s at %s deg, its contact %.3g steps\n",
                 static_cast<unsigned long long>(s.seed), s.particles, s.curve.empty() ? "-" : deg(s.curve.back().angle).c_str(),
                 s.stoppedEarly ? " (stopped after failure)" : "", static_cast<unsigned long long>(s.steps), s.wallSeconds,
-                100.0 * s.maxOverlapRatio, deg(s.maxOverlapAngle).c_str());
+                100.0 * s.maxOverlapRatio, deg(s.maxOverlapAngle).c_str(), s.maxApproachSpeed,
+                deg(s.maxApproachAngle).c_str(), s.fastestContactSteps);
   std::printf("criteria: %s\n", assess::heapCriterionText(r.criteria).c_str());
   std::printf("          %s\n", assess::reposeCriterionText(r.criteria).c_str());
   std::printf("result    %s\n", (std::filesystem::path(outDir) / "result.json").string().c_str());

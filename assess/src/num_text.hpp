@@ -25,4 +25,16 @@ inline std::string overlapWarningText(double ratio, const std::string& where, do
          " %): the contacts are too soft for this load, or the time step too large";
 }
 
+/// The warning of a run whose fastest approach `speed` (m/s, StepEvents::maxApproachSpeed)
+/// is resolved in fewer than the safe number of steps: `steps` = t_c(speed) / dt below
+/// `safe` (core::kSafeContactTimeFraction); `impactSpeed` is the solver's, the speed the step
+/// was set at. `where` says when it happened.
+inline std::string approachWarningText(double speed, const std::string& where, double steps, double safe,
+                                       double impactSpeed) {
+  return "fastest approach " + printNum(speed, "%.3g") + " m/s " + where + ": its contact lasts " +
+         printNum(steps, "%.3g") + " steps, fewer than the safe " + printNum(safe) +
+         " (t_c/dt; the step was set for impacts at /solver/impact_speed_m_s = " + printNum(impactSpeed) +
+         " m/s): raise /solver/impact_speed_m_s or /solver/contact_time_fraction";
+}
+
 }  // namespace bulkshift::assess::detail

@@ -27,7 +27,8 @@ namespace bulkshift::assess::resume {
 
 inline constexpr char kMagic[16] = {'B', 'U', 'L', 'K', 'S', 'H', 'I', 'F', 'T', '-', 'R', 'E', 'S', 'U', 'M', 'E'};
 /// 2 (2026-12-23): a roll's series and each tilt seed carry their largest overlap and when it happened.
-inline constexpr std::uint32_t kVersion = 2;
+/// 3 (2026-12-24): and their fastest approach of a contact and when it happened.
+inline constexpr std::uint32_t kVersion = 3;
 /// The file name in the output folder.
 inline constexpr const char* kFileName = "resume.bin";
 

@@ -44,6 +44,7 @@ CollisionResult run(const Model& model, double diameter, double speed, double dt
   const double tMax = 100.0 * m->timeStep.contactTime + 10.0 * gap / speed;
   for (;;) {
     step(*m, s, *ws, in);
+    res.maxApproachSpeed = std::max(res.maxApproachSpeed, lastStepEvents(*m, *ws).maxApproachSpeed);
     const double xi = wall ? r - (s.y[0] + 1.0) : 2 * r - (s.x[1] - s.x[0]);
     if (xi > 0.0) {
       if (!touched) {

@@ -222,4 +222,9 @@ std::shared_ptr<const Model> compile(const WorldSpec& spec, Diagnostics* warning
   return m;
 }
 
+double contactTimeAt(const Model& m, double speed) {
+  if (m.contact.normal == NormalLaw::Linear) return m.timeStep.contactTime;
+  return m.timeStep.contactTime * std::pow(speed / m.spec.solver.impactSpeed, -0.2);
+}
+
 }  // namespace bulkshift::core

@@ -433,7 +433,7 @@ struct ForcePass {
   // Particle-particle contact p: fills the force on i and both torques; returns whether
   // the pair touches. History is erased at geometric separation.
   inline bool pair(std::size_t p, double& fx, double& fy, double& tqi, double& tqj, double& diss, double& el,
-                   double& ovr) {
+                   double& ovr, double& app) {
     const std::uint32_t i = s.pairs.i[p], j = s.pairs.j[p];
     const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
     const double ri = s.radius[i], rj = s.radius[j];
@@ -471,12 +471,13 @@ struct ForcePass {
     diss += out.dissipated;
     el += out.elastic;
     ovr = xi / (2.0 * std::min(ri, rj));
+    app = -vn;
     return true;
   }
 
   // Particle-wall contact p (vertex rule in container.hpp).
   inline bool wall(std::size_t p, double& fx, double& fy, double& tq, double& cxw, double& cyw, double& diss, double& el,
-                   double& ovr) {
+                   double& ovr, double& app) {
     const std::uint32_t i = s.wallPairs.i[p], k = s.wallPairs.seg[p];
     const Vec2& a = ws.segA[k];
     const Vec2& b = ws.segB[k];
@@ -531,6 +532,7 @@ struct ForcePass {
     diss += out.dissipated;
     el += out.elastic;
     ovr = xi / (2.0 * r);
+    app = -vn;
     return true;
   }
 
@@ -548,7 +550,7 @@ struct ForcePass {
     ws.chunkB.assign(npart, 0.0);  // elastic
     ws.chunkC.assign(nslab, 0.0);  // drag work
     ws.coordination.assign(n, 0);
-    std::vector<double> chunkMax(npart, 0.0), slabV2(nslab, 0.0);
+    std::vector<double> chunkMax(npart, 0.0), chunkApp(npart, 0.0), slabV2(nslab, 0.0);
     std::vector<std::uint32_t> chunkArg(npart, 0), chunkCount(npart, 0), slabEscaped(nslab, 0);
     std::vector<int> slabBad(nslab, 0);
     const double gxv = in.gravity.x(), gyv = in.gravity.y();
@@ -569,19 +571,21 @@ struct ForcePass {
       std::size_t k0, k1;
       ownedSlabs(ws, threadId(), teamSize(), k0, k1);
       for (std::size_t k = k0; k < k1; ++k) {
-        double diss = 0.0, el = 0.0, cmax = 0.0;
+        double diss = 0.0, el = 0.0, cmax = 0.0, amax = 0.0;
         std::uint32_t carg = 0, cnt = 0;
         for (std::uint32_t c = ws.crossStart[k]; c < ws.crossStart[k + 1]; ++c) {
           const std::uint32_t p = ws.cross[c];
-          double ovr = 0.0;
-          const bool t = pair(p, ws.pfx[c], ws.pfy[c], ws.ptqi[c], ws.ptqj[c], diss, el, ovr);
+          double ovr = 0.0, app = 0.0;
+          const bool t = pair(p, ws.pfx[c], ws.pfy[c], ws.ptqi[c], ws.ptqj[c], diss, el, ovr, app);
           ws.touch[p] = t;
           if (t) {
             ++cnt;
             if (ovr > cmax) { cmax = ovr; carg = p; }
+            amax = std::max(amax, app);
           }
         }
         ws.chunkA[3 * k] = diss; ws.chunkB[3 * k] = el; chunkMax[3 * k] = cmax; chunkArg[3 * k] = carg;
+        chunkApp[3 * k] = amax;
         chunkCount[3 * k] = cnt;
       }
       // Phase 2 reads the cross pairs of every thread's phase 1.
@@ -597,7 +601,7 @@ struct ForcePass {
           s.fx[j] += -ws.pfx[c]; s.fy[j] += -ws.pfy[c]; s.torque[j] += ws.ptqj[c];
           ++ws.coordination[j];
         }
-        double diss = 0.0, el = 0.0, cmax = 0.0;
+        double diss = 0.0, el = 0.0, cmax = 0.0, amax = 0.0;
         std::uint32_t carg = 0, cnt = 0;
         std::uint32_t nextCross = ws.crossStart[k];
         const std::uint32_t crossEnd = ws.crossStart[k + 1];
@@ -610,8 +614,8 @@ struct ForcePass {
             ++ws.coordination[i];
             continue;
           }
-          double fx, fy, ti, tj, ovr;
-          if (!pair(p, fx, fy, ti, tj, diss, el, ovr)) continue;
+          double fx, fy, ti, tj, ovr, app;
+          if (!pair(p, fx, fy, ti, tj, diss, el, ovr, app)) continue;
           const std::uint32_t j = s.pairs.j[p];
           s.fx[i] += fx; s.fy[i] += fy; s.torque[i] += ti;
           s.fx[j] += -fx; s.fy[j] += -fy; s.torque[j] += tj;
@@ -619,23 +623,26 @@ struct ForcePass {
           ++ws.coordination[j];
           ++cnt;
           if (ovr > cmax) { cmax = ovr; carg = p; }
+          amax = std::max(amax, app);
         }
         ws.chunkA[3 * k + 1] = diss; ws.chunkB[3 * k + 1] = el; chunkMax[3 * k + 1] = cmax; chunkArg[3 * k + 1] = carg;
+        chunkApp[3 * k + 1] = amax;
         chunkCount[3 * k + 1] = cnt;
         // The slab's particles are complete but for walls and body forces.
-        double wdiss = 0.0, wel = 0.0, wmax = 0.0, dw = 0.0, v2max = 0.0;
+        double wdiss = 0.0, wel = 0.0, wmax = 0.0, wamax = 0.0, dw = 0.0, v2max = 0.0;
         std::uint32_t warg = 0, wcnt = 0, esc = 0;
         int bad = 0;
         for (std::uint32_t a = lo; a < hi; ++a) {
           for (std::uint32_t p = ws.wallStart[a]; p < ws.wallStart[a + 1]; ++p) {
-            double ovr = 0.0;
-            const bool t = wall(p, ws.wfx[p], ws.wfy[p], ws.wtq[p], ws.wcx[p], ws.wcy[p], wdiss, wel, ovr);
+            double ovr = 0.0, app = 0.0;
+            const bool t = wall(p, ws.wfx[p], ws.wfy[p], ws.wtq[p], ws.wcx[p], ws.wcy[p], wdiss, wel, ovr, app);
             ws.wtouch[p] = t;
             if (!t) continue;
             s.fx[a] += ws.wfx[p]; s.fy[a] += ws.wfy[p]; s.torque[a] += ws.wtq[p];
             ++ws.coordination[a];
             ++wcnt;
             if (ovr > wmax) { wmax = ovr; warg = p; }
+            wamax = std::max(wamax, app);
           }
           const double im = s.invMass[a], mass = ws.mass[a];
           s.fx[a] += mass * gxv;
@@ -660,6 +667,7 @@ struct ForcePass {
           }
         }
         ws.chunkA[3 * k + 2] = wdiss; ws.chunkB[3 * k + 2] = wel; chunkMax[3 * k + 2] = wmax; chunkArg[3 * k + 2] = warg;
+        chunkApp[3 * k + 2] = wamax;
         chunkCount[3 * k + 2] = wcnt;
         ws.chunkC[k] = dw;
         slabV2[k] = v2max;
@@ -694,15 +702,17 @@ struct ForcePass {
     ws.elastic = sumChunks(ws.chunkB, npart);
     s.energy.workWalls += wallWork;
     s.energy.workDrag += sumChunks(ws.chunkC, nslab);
-    // Largest overlap (max is order-independent; ties keep the first).
-    double omax = 0.0;
+    // Largest overlap and fastest approach (max is order-independent; ties keep the first).
+    double omax = 0.0, vmax = 0.0;
     std::size_t oarg = npart;
     std::uint32_t contacts = 0, wcontacts = 0;
     for (std::size_t c = 0; c < npart; ++c) {
       if (c % 3 == 2) wcontacts += chunkCount[c];
       else contacts += chunkCount[c];
       if (chunkMax[c] > omax) { omax = chunkMax[c]; oarg = c; }
+      vmax = std::max(vmax, chunkApp[c]);
     }
+    ws.maxApproachSpeed = vmax;
     ws.contacts = contacts;
     ws.wallContacts = wcontacts;
     ws.maxOverlapRatio = omax;
@@ -839,6 +849,7 @@ void observe(const Model& m, const State& s, const Workspace& ws, StepEvents* ev
     ev->escaped = ws.escaped;
     ev->firstEscapedId = ws.firstEscaped;
     ev->maxOverlapRatio = ws.maxOverlapRatio;
+    ev->maxApproachSpeed = ws.maxApproachSpeed;
     ev->contacts = ws.contacts;
     ev->wallContacts = ws.wallContacts;
     ev->overlapWarning = ws.maxOverlapRatio > m.spec.solver.overlapWarning;
@@ -971,6 +982,7 @@ std::uint64_t rebuildCount(const Workspace& ws) { return ws.rebuilds; }
 StepEvents lastStepEvents(const Model& m, const Workspace& ws) {
   StepEvents ev;
   ev.maxOverlapRatio = ws.maxOverlapRatio;
+  ev.maxApproachSpeed = ws.maxApproachSpeed;
   ev.contacts = ws.contacts;
   ev.wallContacts = ws.wallContacts;
   ev.overlapWarning = ws.maxOverlapRatio > m.spec.solver.overlapWarning;

@@ -49,6 +49,7 @@ struct Workspace {
   double elastic = 0.0;        ///< J, stored in the contacts after the last force pass
   double maxOverlapRatio = 0.0;
   std::uint32_t maxOverlapI = 0, maxOverlapJ = 0;
+  double maxApproachSpeed = 0.0;  ///< m/s, fastest normal approach of a touching contact
   std::uint32_t contacts = 0, wallContacts = 0;
   double maxSpeed2 = 0.0;
   bool nonFinite = false;

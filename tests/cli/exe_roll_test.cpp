@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -52,6 +53,19 @@ const char* kTinyCase = R"({
   "wave": {"omega_rad_per_s": 4.0, "amplitude_m": 0.01},
   "roll": {"duration_s": 1.0}
 })";
+
+/// Runs the tiny case in `s` (writing its files) with `extra` arguments into `out`; returns
+/// result.json, with the outcome in `o` when given.
+nlohmann::json runTiny(Sandbox& s, const std::string& out, const std::vector<std::string>& extra, Outcome* o = nullptr) {
+  s.write("vessel.json", kTinyVessel);
+  s.write("case.json", kTinyCase);
+  std::vector<std::string> a{"roll", "case.json", "--out", out};
+  a.insert(a.end(), extra.begin(), extra.end());
+  const Outcome r = s.run(a);
+  EXPECT_EQ(r.code, 0) << r.err;
+  if (o) *o = r;
+  return nlohmann::json::parse(slurp(s.dir() / out / "result.json"));
+}
 
 }  // namespace
 
@@ -129,6 +143,75 @@ TEST(ExeRoll, SmallGranularRun) {
   EXPECT_EQ(j2["max_overlap_ratio"].get<double>(), ov) << "the threshold changes the warning only";
   EXPECT_EQ(warned(j2), !(ov > 0.01)) << j2["warnings"].dump();
   EXPECT_EQ(r2.err.find("bulkshift: warning: max overlap ") != std::string::npos, !(ov > 0.01)) << r2.err;
+}
+
+// The fastest approach of a contact over the roll, and the step checked against it
+// (docs/roll.md, "The step set at the impacts the roll has"). fastest_contact_steps is
+// t_c(v)/dt at the run's fastest approach v, with t_c(v) = t_c(v_ref) (v/v_ref)^-1/5 from the
+// model's t_c at /solver/impact_speed_m_s; both runs below are checked against that
+// arithmetic (tolerance 1e-9 relative: rounding):
+//   - the case's automatic step, t_c(1 m/s)/50: steps = 50 v^-1/5;
+//   - the step set for impacts at 0.01 m/s (impact_speed_m_s 0.01, contact_time_fraction 20:
+//     t_c(0.01 m/s)/20 = 1.1e-4 s, capped by the Rayleigh limit at 8.9e-5 s, so safe by the
+//     step's own check), with the wave at 0.05 m to roll the hold to about 12 deg: the grains
+//     strike at about 0.06 m/s, whose contacts last about 17 steps: warned about, by name.
+TEST(ExeRoll, FastestApproachIsReportedAndCheckedAgainstTheStep) {
+  Sandbox s;
+  Outcome r;
+  const auto a = runTiny(s, "a", {}, &r);
+  const double va = a["max_approach_speed_m_s"].get<double>();
+  ASSERT_GT(va, 0.0);
+  EXPECT_LT(va, 1.0) << "a 1 s roll to 4 deg of a 3 cm bed";
+  EXPECT_GE(a["max_approach_time_s"].get<double>(), 0.0);
+  EXPECT_LE(a["max_approach_time_s"].get<double>(), 1.0 + 1e-9);
+  const double stepsA = a["fastest_contact_steps"].get<double>();
+  EXPECT_NEAR(stepsA, 50.0 * std::pow(va, -0.2), 1e-9 * stepsA);
+  EXPECT_NE(r.out.find("fastest approach "), std::string::npos) << r.out;
+  auto warned = [](const nlohmann::json& res) {
+    for (const auto& w : res["warnings"])
+      if (w.get<std::string>().rfind("fastest approach ", 0) == 0) return true;
+    return false;
+  };
+  EXPECT_FALSE(warned(a)) << a["warnings"].dump();
+  const double dtA = a["time_step_s"].get<double>();
+
+  Outcome r2;
+  const auto b = runTiny(s, "b", {"--amplitude", "0.05", "--set", "/solver={\"impact_speed_m_s\": 0.01, \"contact_time_fraction\": 20}"},
+                         &r2);
+  const double dtB = b["time_step_s"].get<double>();
+  for (const auto& w : b["warnings"])
+    EXPECT_EQ(w.get<std::string>().find("above the safe limit"), std::string::npos) << "the step itself is safe: " << w;
+  const double vb = b["max_approach_speed_m_s"].get<double>(), stepsB = b["fastest_contact_steps"].get<double>();
+  ASSERT_GT(vb, 0.0);
+  // t_c(1 m/s) = 50 dtA, so t_c(vb) = 50 dtA vb^-1/5, whatever the reference speed.
+  EXPECT_NEAR(stepsB, 50.0 * dtA * std::pow(vb, -0.2) / dtB, 1e-9 * stepsB);
+  ASSERT_LT(stepsB, 20.0);
+  EXPECT_TRUE(warned(b)) << b["warnings"].dump();
+  EXPECT_NE(r2.err.find("bulkshift: warning: fastest approach "), std::string::npos) << r2.err;
+  EXPECT_NE(r2.err.find("/solver/impact_speed_m_s = 0.01 m/s"), std::string::npos) << r2.err;
+}
+
+// roll.fill_step: the pour and settle at their own step, the roll at the solver's (docs/roll.md,
+// "Case file"). Exact checks, no tolerance: the packing is the fill step's own, bit for bit (the
+// rigid equivalent of the packing equals that of a run whose solver has the fill step), the
+// roll runs at the solver's step, and a fill step equal to the roll's changes no byte.
+TEST(ExeRoll, FillStepGivesThePackingOfItsOwnStep) {
+  Sandbox s;
+  auto run = [&](const std::string& out, const std::vector<std::string>& extra) { return runTiny(s, out, extra); };
+  const auto a = run("a", {});  // the automatic step, t_c/50, for the fill and the roll
+  const auto b = run("b", {"--set", "/solver={\"contact_time_fraction\": 25}"});
+  const auto c = run("c", {"--set", "/solver={\"contact_time_fraction\": 25}", "--set",
+                           "/roll/fill_step={\"contact_time_fraction\": 50}"});
+  const auto same = run("same", {"--set", "/roll/fill_step={\"contact_time_fraction\": 50, \"impact_speed_m_s\": 1}"});
+  EXPECT_EQ(c["cargo_body"], a["cargo_body"]) << "c's packing is the t_c/50 fill";
+  EXPECT_NE(b["cargo_body"]["com_from_o_m"], a["cargo_body"]["com_from_o_m"]) << "the fill depends on its step";
+  EXPECT_EQ(c["time_step_s"], b["time_step_s"]) << "c rolls at t_c/25";
+  EXPECT_NEAR(c["time_step_s"].get<double>(), 2.0 * a["time_step_s"].get<double>(), 1e-15);
+  EXPECT_EQ(slurp(s.dir() / "same/roll.csv"), slurp(s.dir() / "a/roll.csv"));
+  const Outcome bad = s.run({"roll", "case.json", "--out", "x", "--set", "/roll/fill_step={\"contact_time_fraction\": 0}"});
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("case.json: /roll/fill_step/contact_time_fraction: expected a number > 0, got 0"), std::string::npos)
+      << bad.err;
 }
 
 // --prescribed-roll drives the hold (docs/roll.md, "Prescribed roll"): at 4 rad/s, 20 deg after
@@ -224,9 +307,12 @@ TEST(ExeSweep, TableCarriesEachGranularCasesLargestOverlap) {
   const std::size_t eol = csv.find('\n');
   ASSERT_NE(eol, std::string::npos);
   const std::string header = csv.substr(0, eol);
-  EXPECT_EQ(header.substr(header.rfind(',') + 1), "max_overlap_ratio") << header;
-  char want[32];
-  std::snprintf(want, sizeof want, ",%.4g\n", ov);
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "fastest_contact_steps") << header;
+  EXPECT_NE(header.find(",max_overlap_ratio,max_approach_speed_m_s,fastest_contact_steps"), std::string::npos) << header;
+  const double va = g["max_approach_speed_m_s"].get<double>(), steps = g["fastest_contact_steps"].get<double>();
+  ASSERT_GT(va, 0.0);
+  char want[96];
+  std::snprintf(want, sizeof want, ",%.4g,%.4g,%.4g\n", ov, va, steps);
   int frozen = 0, granular = 0;
   for (std::size_t a = eol + 1, b; (b = csv.find('\n', a)) != std::string::npos; a = b + 1) {
     const std::string line = csv.substr(a, b - a + 1);
@@ -245,8 +331,12 @@ TEST(ExeSweep, TableCarriesEachGranularCasesLargestOverlap) {
     if (c["cargo"] == "granular") {
       EXPECT_EQ(c["max_overlap_ratio"].get<double>(), ov);
       EXPECT_EQ(c["max_overlap_time_s"].get<double>(), g["max_overlap_time_s"].get<double>());
+      EXPECT_EQ(c["max_approach_speed_m_s"].get<double>(), va);
+      EXPECT_EQ(c["fastest_contact_steps"].get<double>(), steps);
     } else {
       EXPECT_TRUE(c["max_overlap_ratio"].is_null()) << c.dump();
+      EXPECT_TRUE(c["max_approach_speed_m_s"].is_null()) << c.dump();
+      EXPECT_TRUE(c["fastest_contact_steps"].is_null()) << c.dump();
     }
   }
 }

@@ -234,7 +234,8 @@ TEST(ExeSweepTabulate, TablesTheFinishedCasesAndRunsNothing) {
   for (std::size_t k = 1; k < p.size(); ++k) {
     if (p[k].find(",pending,") != std::string::npos) {
       ++pending;
-      EXPECT_EQ(p[k].substr(p[k].size() - 11), ",,,,,,,,,,,") << p[k];
+      EXPECT_EQ(p[k].substr(p[k].size() - 13), std::string(13, ',')) << p[k];
+      EXPECT_EQ(std::count(p[k].begin(), p[k].end(), ','), std::count(p[0].begin(), p[0].end(), ',')) << "a field per column";
       EXPECT_TRUE(p[k].rfind("frozen,4,0.01,", 0) == 0 || p[k].rfind("frozen,4.2,0.005,", 0) == 0) << p[k];
     } else {
       EXPECT_EQ(p[k], w[k]);

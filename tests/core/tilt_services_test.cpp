@@ -309,4 +309,22 @@ TEST(TiltService, ReportsEachSeedsLargestOverlap) {
   EXPECT_EQ(warned(r2), !above);
   std::printf("largest overlap %.3e of a diameter at %.2f deg (warned at 0.04: %d)\n", s.maxOverlapRatio,
               s.maxOverlapAngle * core::kRadToDeg, above ? 1 : 0);
+  // The fastest approach of a contact over the tilt, with its tilt, and the steps that contact
+  // lasts: t_c(v)/dt, t_c(v) = t_c(v_ref) (v/v_ref)^-1/5 (tolerance 1e-9 relative: rounding).
+  // The quick box keeps the automatic step (t_c(1 m/s)/50, Rayleigh-capped or not): the
+  // steps are checked against the model's own t_c and dt, as recompiled here.
+  const auto& sj = j.at("seeds").at(0);
+  ASSERT_GT(s.maxApproachSpeed, 0.0);
+  EXPECT_LT(s.maxApproachSpeed, 1.0) << "a slow tilt of a small box";
+  EXPECT_EQ(sj.at("max_approach_speed_m_s").get<double>(), s.maxApproachSpeed);
+  EXPECT_NEAR(sj.at("max_approach_angle_deg").get<double>(), s.maxApproachAngle * core::kRadToDeg, 1e-8);
+  EXPECT_LE(s.maxApproachAngle, s.curve.back().angle + 1e-12);
+  const double tc = r.contactTime * std::pow(s.maxApproachSpeed / r.impactSpeed, -0.2);
+  EXPECT_NEAR(s.fastestContactSteps, tc / r.timeStep, 1e-9 * s.fastestContactSteps);
+  EXPECT_EQ(sj.at("fastest_contact_steps").get<double>(), s.fastestContactSteps);
+  bool approachWarned = false;
+  for (const auto& w : r.warnings) approachWarned |= w.find("fastest approach ") != std::string::npos;
+  EXPECT_EQ(approachWarned, s.fastestContactSteps < core::kSafeContactTimeFraction);
+  std::printf("fastest approach %.3g m/s at %.2f deg: %.1f steps a contact\n", s.maxApproachSpeed,
+              s.maxApproachAngle * core::kRadToDeg, s.fastestContactSteps);
 }

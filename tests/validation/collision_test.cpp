@@ -78,7 +78,8 @@ TEST(Collision, ConstantRestitutionLawsGiveTargetE) {
 
 // (a') The same at the coarser step that the long granular runs use
 // (/solver/contact_time_fraction = 25: dt = t_c/25, examples/paper-barge/roll.json and the
-// IMSBC box; docs/validation.md, "Time step and stiffness"). Hertz only.
+// IMSBC box; docs/validation.md, "Time step and stiffness"). Hertz only. Each impact here
+// takes its own step, t_c(v)/25 (the model is compiled at v): the error at a step of t_c/25.
 //
 // Tolerance 1.2 % (relative), by the rule of (a): there the tolerance, 0.5 %, is 2/3 of the
 // leading term (1/50)^(5/4) = 7.5e-3; the same 2/3 of (1/25)^(5/4) = 1.8e-2 is 1.2 %. The
@@ -111,21 +112,21 @@ TEST(Collision, HertzRestitutionAtTwiceTheDefaultStep) {
 }
 
 // (a'') The coarser step compared for the granular roll, t_c/15 (docs/roll.md, "Time step of
-// the granular roll": it kept the roll response but not the cargo's net shift, so
-// examples/paper-barge/roll.json keeps t_c/25), at the restitution of the roll's material
-// (default.json, e = 0.8), Hertz, particle-particle and particle-wall. As in the roll, the step is fixed by
-// the contact time at the reference impact speed, /solver/impact_speed_m_s = 1 m/s, and the
-// grains strike at the speeds the roll has: up to about 0.4 m/s, the impact whose Hertz
-// overlap is the run's largest, 1.2-1.25 % of a diameter (docs/roll.md), so their contacts
-// last longer than t_c(1 m/s) (t_c ~ v^-1/5) and are resolved in more steps.
+// the granular roll"), at the restitution of the roll's material (default.json, e = 0.8),
+// Hertz, particle-particle and particle-wall. As in the roll, the step is fixed by the contact
+// time at the reference impact speed, /solver/impact_speed_m_s = 1 m/s, and passed to every
+// collision (m->dt), so a slower impact, whose contact lasts longer (t_c ~ v^-1/5), is
+// resolved in more steps: t_c(v)/dt is printed per speed.
+//
+// (Until 2026-12-24 this test let each collision choose its own step, t_c(v)/15, so every
+// speed was resolved in 15 steps and the figures were not those of the roll's step.)
 //
 // Tolerance 1 % (relative) up to 0.5 m/s: the bound the docs set for a step
-// (docs/validation.md, "Time step and stiffness"). Measured 0.09-0.85 %; the error grows
-// about as dt^(5/4) to dt^2 and its O(1) factor depends on where in a step first touch falls,
-// so it is not monotone in v. At the reference speed itself the engine resolves the contact
-// in 15.4 steps and the error is larger, about 1.1 %: bounded here at 1.5 %, printed, and
-// not a speed the roll reaches. An O(dt) defect such as a dashpot at the half-step velocity
-// would add several % everywhere.
+// (docs/validation.md, "Time step and stiffness"); 1.5 % at the 1 m/s reference itself, whose
+// contact lasts 15.4 steps (about 1.1 % off, printed). The error grows about as dt^(5/4) to
+// dt^2 and its O(1) factor depends on where in a step first touch falls, so it is not
+// monotone in v. An O(dt) defect such as a dashpot at the half-step velocity would add
+// several % everywhere.
 TEST(Collision, HertzRestitutionAtAFifteenthOfTc) {
   const double d = 3.0e-3, e = 0.8;
   double worst = 0.0;
@@ -135,8 +136,8 @@ TEST(Collision, HertzRestitutionAtAFifteenthOfTc) {
     WorldSpec w = collisionSpec(NormalLaw::Hertz, mat, d, 1.0);  // dt from t_c at 1 m/s
     w.solver.contactTimeFraction = 15.0;
     auto m = compile(w);
-    const CollisionResult pp = collideParticles(*m, d, v);
-    const CollisionResult pw = collideWall(*m, d, v);
+    const CollisionResult pp = collideParticles(*m, d, v, m->dt);
+    const CollisionResult pw = collideWall(*m, d, v, m->dt);
     const double errPP = (pp.restitution - e) / e, errPW = (pw.restitution - e) / e;
     EXPECT_GE(pp.contactTime / m->dt, 15.0) << "the step is t_c(1 m/s)/15 at most, v=" << v;
     std::printf("hertz  e=%.2f v=%5.2f t_c/dt=%5.1f  pp %+.2e  wall %+.2e\n", e, v, pp.contactTime / m->dt, errPP, errPW);
@@ -145,8 +146,69 @@ TEST(Collision, HertzRestitutionAtAFifteenthOfTc) {
     EXPECT_NEAR(pp.restitution, e, tol * e) << "particle-particle v=" << v;
     EXPECT_NEAR(pw.restitution, e, tol * e) << "particle-wall v=" << v;
   }
-  std::printf("t_c/15, e = 0.8, v <= 0.5 m/s: worst relative e error: %.3e\n", worst);
+  std::printf("t_c(1 m/s)/15, e = 0.8, v <= 0.5 m/s: worst relative e error: %.3e\n", worst);
   RecordProperty("worst_relative_e_error_tc15", std::to_string(worst));
+}
+
+// (a''') The rule the granular roll's step follows (docs/roll.md, "The step set at the
+// impacts the roll has"): dt = t_c(v_ref)/20, the safe limit (core::kSafeContactTimeFraction)
+// at a reference speed v_ref that is at least the run's fastest impact; every slower impact
+// lasts longer and is resolved in more steps. Shown for v_ref = 0.5 m/s (the barge case) and
+// 1 m/s (the default): 13 impacts from 0.01 m/s to v_ref, log-spaced so that first touch
+// falls at different places within a step, each with the step the model chose at v_ref
+// (m->dt), cargo material (e = 0.8), particle-particle and particle-wall.
+//
+// Tolerance 1 % (relative): the bound the safe limit stands on (docs/validation.md, "Time
+// step and stiffness"). The Hertz impact has no scale of its own besides t_c(v) (overlap ~
+// v^4/5, duration ~ v^-1/5, the dashpot ~ xi^1/4 scales with them), so the error depends
+// only on t_c(v)/dt and on where first touch falls; the two v_ref rows test that too.
+TEST(Collision, HertzRestitutionAtTheSafeLimitForImpactsUpToTheReferenceSpeed) {
+  const double d = 3.0e-3, e = 0.8;
+  for (double vRef : {0.5, 1.0}) {
+    MaterialSpec mat = defaultMaterial();
+    mat.restitution = e;
+    WorldSpec w = collisionSpec(NormalLaw::Hertz, mat, d, vRef);
+    w.solver.contactTimeFraction = kSafeContactTimeFraction;
+    auto m = compile(w);
+    ASSERT_NEAR(m->timeStep.contactTime / m->dt, kSafeContactTimeFraction, 1e-9) << "the Rayleigh limit must not cap dt";
+    double worst = 0.0, fewest = 1e300;
+    for (int k = 0; k <= 12; ++k) {
+      const double v = 0.01 * std::pow(vRef / 0.01, k / 12.0);
+      const CollisionResult pp = collideParticles(*m, d, v, m->dt);
+      const CollisionResult pw = collideWall(*m, d, v, m->dt);
+      const double errPP = (pp.restitution - e) / e, errPW = (pw.restitution - e) / e;
+      worst = std::max({worst, std::abs(errPP), std::abs(errPW)});
+      fewest = std::min(fewest, pp.contactTime / m->dt);
+      std::printf("v_ref=%.1f v=%6.4f t_c(v)/dt=%5.1f  pp %+.2e  wall %+.2e\n", vRef, v, pp.contactTime / m->dt, errPP,
+                  errPW);
+      EXPECT_NEAR(pp.restitution, e, 0.01 * e) << "particle-particle v_ref=" << vRef << " v=" << v;
+      EXPECT_NEAR(pw.restitution, e, 0.01 * e) << "particle-wall v_ref=" << vRef << " v=" << v;
+    }
+    std::printf("t_c(%.1f m/s)/20, e = 0.8, v <= v_ref: worst relative e error %.3e, fewest steps a contact %.1f\n", vRef,
+                worst, fewest);
+    RecordProperty(vRef < 0.75 ? "worst_relative_e_error_safe_vref05" : "worst_relative_e_error_safe_vref1",
+                   std::to_string(worst));
+  }
+}
+
+// The engine's step events report the fastest approach of a touching contact: in a head-on
+// impact that is the impact speed, since the first step in contact starts from no force (the
+// predicted velocity is the approach velocity unchanged); the contact then only slows the
+// approach. Tolerance 1e-9 relative: rounding of the two velocities' difference. A sign error
+// would report the rebound (or 0), a pair's end velocities not differenced would report half.
+TEST(Collision, StepEventsReportTheImpactSpeedAsTheFastestApproach) {
+  const double d = 3.0e-3;
+  MaterialSpec mat = defaultMaterial();
+  for (double v : {0.01, 0.3, 2.0}) {
+    auto m = compile(collisionSpec(NormalLaw::Hertz, mat, d, v));
+    const CollisionResult pp = collideParticles(*m, d, v);
+    const CollisionResult pw = collideWall(*m, d, v);
+    EXPECT_NEAR(pp.maxApproachSpeed, v, 1e-9 * v) << "particle-particle v=" << v;
+    EXPECT_NEAR(pw.maxApproachSpeed, v, 1e-9 * v) << "particle-wall v=" << v;
+    // contactTimeAt: t_c at v from the model's t_c at its own impact speed, v^-1/5.
+    auto m1 = compile(collisionSpec(NormalLaw::Hertz, mat, d, 1.0));
+    EXPECT_NEAR(contactTimeAt(*m1, v), m->timeStep.contactTime, 1e-12 * m->timeStep.contactTime) << "v=" << v;
+  }
 }
 
 // (b) The seed law with raw k_n and gamma_n (dem.md 3.1(c), cellulose acetate): e(v) from the

@@ -65,7 +65,7 @@ void readRoll(const Reporter& rep, const json* node, RollRequest& q) {
                  {"axis", "limit", "limit_deg", "added_inertia_kg_m2", "linear_damping_n_m_s_per_rad", "damping_ratio",
                   "quadratic_damping_n_m_s2_per_rad2", "wave_slope_coefficient", "duration_s", "time_step_s",
                   "initial_heel_deg", "initial_rate_deg_per_s", "sample_interval_s", "steady_periods",
-                  "flow_shift_diameters", "stop_at_capsize", "prescribed"},
+                  "flow_shift_diameters", "stop_at_capsize", "prescribed", "fill_step"},
                  "a roll object");
   if (!r.ok()) return;
   if (const json* v = r.get("axis")) {
@@ -93,6 +93,14 @@ void readRoll(const Reporter& rep, const json* node, RollRequest& q) {
   readCoefficients(r, q.coefficients);
   r.number("duration_s", q.run.duration, Range::gt(0));
   r.number("time_step_s", q.run.timeStep, Range::ge(0));
+  if (r.has("fill_step")) {
+    ObjectReader f(rep, r.get("fill_step"), std::string(r.pointer("fill_step")), {"impact_speed_m_s", "contact_time_fraction"},
+                   "a fill_step object (impact_speed_m_s, contact_time_fraction)");
+    if (f.ok()) {
+      f.number("impact_speed_m_s", q.fillImpactSpeed, Range::gt(0));
+      f.number("contact_time_fraction", q.fillContactTimeFraction, Range::gt(0));
+    }
+  }
   degrees(r, "initial_heel_deg", q.run.phi0, Range::between(-90, true, 90, true));
   degrees(r, "initial_rate_deg_per_s", q.run.rate0, Range::any());
   r.number("sample_interval_s", q.run.sampleInterval, Range::gt(0));
@@ -454,7 +462,22 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
       gran.scale = resumed->scale;
       gran.motionSpeed = resumed->motionSpeed;
     } else {
-      gran.fill(holdWorld(draft), ps, req.sliceScaling ? 0.0 : cargoMass, hold.length, progress, cancel);
+      core::WorldSpec fw = holdWorld(draft);
+      if (req.fillImpactSpeed > 0.0) fw.solver.impactSpeed = req.fillImpactSpeed;
+      if (req.fillContactTimeFraction > 0.0) fw.solver.contactTimeFraction = req.fillContactTimeFraction;
+      gran.fill(fw, ps, req.sliceScaling ? 0.0 : cargoMass, hold.length, progress, cancel);
+      if (req.fillImpactSpeed > 0.0 || req.fillContactTimeFraction > 0.0) {
+        // The roll takes the solver's step: the packing moves to the roll's model. A fill
+        // step equal to the roll's changes nothing, bit for bit (one model throughout).
+        core::Diagnostics w;
+        auto rollModel = core::compile(holdWorld(draft), &w);
+        if (rollModel->dt != gran.model->dt) {
+          for (const auto& x : w.items) progress.warning(x.path.empty() ? x.message : x.path + ": " + x.message);
+          gran.model = std::move(rollModel);
+          gran.ws = core::makeWorkspace(*gran.model);
+          gran.state.forcesValid = false;
+        }
+      }
     }
     if (!req.checkpointPath.empty()) {
       save.hasPacking = true;
@@ -623,6 +646,14 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
     if (res.series.maxOverlapRatio > limit)
       warn(detail::overlapWarningText(res.series.maxOverlapRatio,
                                       "at t = " + detail::printNum(res.series.maxOverlapTime, "%.4g") + " s", limit));
+    RollSeries& rs = res.series;
+    if (rs.maxApproachSpeed > 0.0) {
+      rs.fastestContactSteps = core::contactTimeAt(*gran.model, rs.maxApproachSpeed) / gran.model->dt;
+      if (rs.fastestContactSteps < core::kSafeContactTimeFraction)
+        warn(detail::approachWarningText(rs.maxApproachSpeed, "at t = " + detail::printNum(rs.maxApproachTime, "%.4g") + " s",
+                                         rs.fastestContactSteps, core::kSafeContactTimeFraction,
+                                         gran.model->spec.solver.impactSpeed));
+    }
   }
 
   if (req.criticalAmplitude) {

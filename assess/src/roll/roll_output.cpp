@@ -151,6 +151,10 @@ nlohmann::json RollResult::toJson() const {
   j["time_step_s"] = s.timeStep;
   j["max_overlap_ratio"] = s.granular ? json(s.maxOverlapRatio) : json(nullptr);
   j["max_overlap_time_s"] = s.granular ? json(s.maxOverlapTime) : json(nullptr);
+  const bool approached = s.granular && s.maxApproachSpeed > 0.0;
+  j["max_approach_speed_m_s"] = s.granular ? json(s.maxApproachSpeed) : json(nullptr);
+  j["max_approach_time_s"] = approached ? json(s.maxApproachTime) : json(nullptr);
+  j["fastest_contact_steps"] = approached ? json(s.fastestContactSteps) : json(nullptr);
   j["steps"] = s.steps;
   j["wall_seconds"] = wallSeconds;
   j["warnings"] = warnings;

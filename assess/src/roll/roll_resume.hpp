@@ -43,6 +43,8 @@ inline void writeSeries(resume::Out& o, const RollSeries& s) {
   o.flag(s.granular);
   o.f64(s.maxOverlapRatio);
   o.f64(s.maxOverlapTime);
+  o.f64(s.maxApproachSpeed);
+  o.f64(s.maxApproachTime);
   for (double v : {s.cargo.mass, s.cargo.com.x(), s.cargo.com.y(), s.cargo.inertia, s.totalInertia}) o.f64(v);
 }
 
@@ -67,6 +69,8 @@ inline RollSeries readSeries(resume::In& in) {
   s.granular = in.flag();
   s.maxOverlapRatio = in.f64();
   s.maxOverlapTime = in.f64();
+  s.maxApproachSpeed = in.f64();
+  s.maxApproachTime = in.f64();
   double cx = 0, cy = 0;
   for (double* v : {&s.cargo.mass, &cx, &cy, &s.cargo.inertia, &s.totalInertia}) *v = in.f64();
   s.cargo.com = {cx, cy};

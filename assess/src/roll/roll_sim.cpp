@@ -419,10 +419,14 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
       in.pose.angularVelocity = wPred;
       step(*granular->model, granular->state, *granular->ws, in);
       cm1 = S * wallLoads(*granular->ws).totalMoment;
-      const double ov = lastStepEvents(*granular->model, *granular->ws).maxOverlapRatio;
-      if (ov > out.maxOverlapRatio) {
-        out.maxOverlapRatio = ov;
+      const StepEvents ev = lastStepEvents(*granular->model, *granular->ws);
+      if (ev.maxOverlapRatio > out.maxOverlapRatio) {
+        out.maxOverlapRatio = ev.maxOverlapRatio;
         out.maxOverlapTime = t1;
+      }
+      if (ev.maxApproachSpeed > out.maxApproachSpeed) {
+        out.maxApproachSpeed = ev.maxApproachSpeed;
+        out.maxApproachTime = t1;
       }
     } else {
       cm1 = cargoMomentFrozen(phi1);

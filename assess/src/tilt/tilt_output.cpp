@@ -142,6 +142,8 @@ nlohmann::json TiltResult::toJson() const {
   j["wall_material"] = materialToJson(wallMaterial);
   if (caseDocument.is_object() && caseDocument.contains("container")) j["container"] = caseDocument["container"];
   j["time_step_s"] = timeStep;
+  j["contact_time_s"] = contactTime;
+  j["impact_speed_m_s"] = impactSpeed;
   // IMSBC reporting: the mean of the tests to half a degree; the shipboard conversion.
   nlohmann::json im;
   im["angle_of_repose_deg"] = repose.toJson()["mean_to_half_degree"];
@@ -169,6 +171,9 @@ nlohmann::json TiltResult::toJson() const {
                       {"coarse_rejected_at_deg", s.coarseRejectedAt >= 0 ? deg(s.coarseRejectedAt) : nlohmann::json(nullptr)},
                       {"max_overlap_ratio", s.maxOverlapRatio},
                       {"max_overlap_angle_deg", deg(s.maxOverlapAngle)},
+                      {"max_approach_speed_m_s", s.maxApproachSpeed},
+                      {"max_approach_angle_deg", s.maxApproachSpeed > 0.0 ? nlohmann::json(deg(s.maxApproachAngle)) : nlohmann::json(nullptr)},
+                      {"fastest_contact_steps", s.maxApproachSpeed > 0.0 ? nlohmann::json(s.fastestContactSteps) : nlohmann::json(nullptr)},
                       {"final_angle_deg", s.curve.empty() ? nlohmann::json(nullptr) : deg(s.curve.back().angle)},
                       {"heap_formation", estimateJson(s.angles.heapFormation, s.curve)},
                       {"repose", estimateJson(s.angles.repose, s.curve)},

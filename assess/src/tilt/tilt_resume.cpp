@@ -86,6 +86,9 @@ void writeSeedResult(resume::Out& o, const TiltSeedResult& r) {
   o.f64(r.coarseRejectedAt);
   o.f64(r.maxOverlapRatio);
   o.f64(r.maxOverlapAngle);
+  o.f64(r.maxApproachSpeed);
+  o.f64(r.maxApproachAngle);
+  o.f64(r.fastestContactSteps);
 }
 
 TiltSeedResult readSeedResult(resume::In& in) {
@@ -114,6 +117,9 @@ TiltSeedResult readSeedResult(resume::In& in) {
   r.coarseRejectedAt = in.f64();
   r.maxOverlapRatio = in.f64();
   r.maxOverlapAngle = in.f64();
+  r.maxApproachSpeed = in.f64();
+  r.maxApproachAngle = in.f64();
+  r.fastestContactSteps = in.f64();
   return r;
 }
 

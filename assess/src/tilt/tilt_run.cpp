@@ -105,6 +105,7 @@ class SeedRun {
     finish();
     out_.wallSeconds = wallBefore_ + elapsed();
     out_.steps = s_.stepIndex;
+    if (out_.maxApproachSpeed > 0.0) out_.fastestContactSteps = contactTimeAt(m_, out_.maxApproachSpeed) / m_.dt;
     return std::move(out_);
   }
 
@@ -132,6 +133,8 @@ class SeedRun {
     r.coarseRejectedAt = boundaryCoarseRejectedAt_;
     r.maxOverlapRatio = boundaryMaxOverlap_;
     r.maxOverlapAngle = boundaryMaxOverlapAngle_;
+    r.maxApproachSpeed = boundaryMaxApproach_;
+    r.maxApproachAngle = boundaryMaxApproachAngle_;
     writeSeedResult(o, r);
     for (double v : {mass0_, mMean_, keScale_, com0_.x(), com0_.y(), tiltStart_, reposeAngle_}) o.f64(v);
     o.flag(reposeConfirmed_);
@@ -202,6 +205,7 @@ class SeedRun {
   std::size_t boundaryCoarseSteps_ = 0;
   double boundaryCoarseRejectedAt_ = -1.0;
   double boundaryMaxOverlap_ = 0.0, boundaryMaxOverlapAngle_ = 0.0;
+  double boundaryMaxApproach_ = 0.0, boundaryMaxApproachAngle_ = 0.0;
   std::uint64_t contK_ = 1, contN_ = 0;  // continuous: next sample index, steps since the tilt began
   std::uint64_t boundaryK_ = 1, boundaryN_ = 0;
   std::vector<double> frameAngles_;       // deg, the VTK frames written (the .pvd series)
@@ -328,6 +332,8 @@ class SeedRun {
     boundaryCoarseRejectedAt_ = out_.coarseRejectedAt;
     boundaryMaxOverlap_ = out_.maxOverlapRatio;
     boundaryMaxOverlapAngle_ = out_.maxOverlapAngle;
+    boundaryMaxApproach_ = out_.maxApproachSpeed;
+    boundaryMaxApproachAngle_ = out_.maxApproachAngle;
     boundaryK_ = contK_;
     boundaryN_ = contN_;
   }
@@ -577,13 +583,18 @@ class SeedRun {
     return reposeConfirmed_ && p_.stopAfterFailure >= 0.0 && angle_ >= reposeAngle_ + p_.stopAfterFailure - 1e-12;
   }
 
-  /// One DEM step of the tilt at tilt `th` (rad), keeping the largest overlap.
+  /// One DEM step of the tilt at tilt `th` (rad), keeping the largest overlap and the
+  /// fastest approach.
   void advance(double th, const StepInputs& in) {
     step(m_, s_, *ws_, in);
-    const double ov = lastStepEvents(m_, *ws_).maxOverlapRatio;
-    if (ov > out_.maxOverlapRatio) {
-      out_.maxOverlapRatio = ov;
+    const StepEvents ev = lastStepEvents(m_, *ws_);
+    if (ev.maxOverlapRatio > out_.maxOverlapRatio) {
+      out_.maxOverlapRatio = ev.maxOverlapRatio;
       out_.maxOverlapAngle = th;
+    }
+    if (ev.maxApproachSpeed > out_.maxApproachSpeed) {
+      out_.maxApproachSpeed = ev.maxApproachSpeed;
+      out_.maxApproachAngle = th;
     }
   }
 
@@ -829,6 +840,8 @@ TiltResult runTilt(const TiltRequest& req, ProgressSink& progress, const CancelT
   r.caseFile = req.base.source;
   r.caseDocument = req.base.document;
   r.timeStep = model->dt;
+  r.contactTime = model->timeStep.contactTime;
+  r.impactSpeed = model->spec.solver.impactSpeed;
   for (const auto& sg : model->segments) r.wallSegments.push_back({sg.a.x(), sg.a.y(), sg.b.x(), sg.b.y()});
   // Said at once (a warned-about case may fail long before it has a result), and kept in it.
   for (const auto& w : warn.items) {
@@ -913,7 +926,17 @@ TiltResult runTilt(const TiltRequest& req, ProgressSink& progress, const CancelT
   }
   for (auto& d : done) r.seeds.push_back(std::move(*d));
   const double limit = model->spec.solver.overlapWarning;
-  for (const auto& s : r.seeds)
+  for (const auto& s : r.seeds) {
+    if (s.maxApproachSpeed > 0.0) {
+      if (s.fastestContactSteps < core::kSafeContactTimeFraction) {
+        r.warnings.push_back("seed " + std::to_string(s.seed) + ": " +
+                             detail::approachWarningText(s.maxApproachSpeed,
+                                                         "at a tilt of " + detail::printNum(s.maxApproachAngle * kRadToDeg, "%.4g") + " deg",
+                                                         s.fastestContactSteps, core::kSafeContactTimeFraction,
+                                                         model->spec.solver.impactSpeed));
+        progress.warning(r.warnings.back());
+      }
+    }
     if (s.maxOverlapRatio > limit) {
       r.warnings.push_back("seed " + std::to_string(s.seed) + ": " +
                            detail::overlapWarningText(s.maxOverlapRatio,
@@ -921,6 +944,7 @@ TiltResult runTilt(const TiltRequest& req, ProgressSink& progress, const CancelT
                                                       limit));
       progress.warning(r.warnings.back());
     }
+  }
   summarizeTilt(r);
   if (!req.outDir.empty()) writeTiltOutputs(r, req.outDir);
   // Complete: a checkpoint left from an interrupted run is spent.

@@ -143,6 +143,8 @@ TiltResult tiltResultFromJson(const nlohmann::json& j) {
     r.complete = j.value("complete", true);
     r.caseFile = j.value("case", std::string());
     r.timeStep = j.value("time_step_s", 0.0);
+    r.contactTime = j.value("contact_time_s", 0.0);
+    r.impactSpeed = j.value("impact_speed_m_s", 0.0);
     where = "/protocol";
     const auto& p = j.at("protocol");
     r.protocol.kind = p.at("kind").get<std::string>() == "continuous" ? TiltProtocolKind::Continuous : TiltProtocolKind::StepRelax;
@@ -167,6 +169,11 @@ TiltResult tiltResultFromJson(const nlohmann::json& j) {
       s.stoppedEarly = sj.value("stopped_early", false);
       s.maxOverlapRatio = sj.value("max_overlap_ratio", 0.0);
       s.maxOverlapAngle = sj.value("max_overlap_angle_deg", 0.0) * kDegToRad;
+      s.maxApproachSpeed = sj.value("max_approach_speed_m_s", 0.0);
+      if (sj.contains("max_approach_angle_deg") && sj["max_approach_angle_deg"].is_number())
+        s.maxApproachAngle = sj["max_approach_angle_deg"].get<double>() * kDegToRad;
+      if (sj.contains("fastest_contact_steps") && sj["fastest_contact_steps"].is_number())
+        s.fastestContactSteps = sj["fastest_contact_steps"].get<double>();
       auto est = [&](const char* name, AngleEstimate& e) {
         const auto& ej = sj.at(name);
         e.found = ej.value("found", false);

@@ -239,6 +239,13 @@ struct RollSeries {
   /// contact stiffness and the time step (solver.overlap_warning, default 1 %).
   double maxOverlapRatio = 0.0;
   double maxOverlapTime = 0.0;
+  /// Granular: the fastest normal approach of a touching contact over the run (m/s,
+  /// StepEvents::maxApproachSpeed; the fill not included) and the time it happened (s). The
+  /// check of the speed the step was set at (solver.impact_speed_m_s): the fastest contact
+  /// lasts core::contactTimeAt(model, maxApproachSpeed) / timeStep steps.
+  double maxApproachSpeed = 0.0;
+  double maxApproachTime = 0.0;
+  double fastestContactSteps = 0.0;  ///< t_c(maxApproachSpeed) / dt; 0 when nothing approached
   RigidCargo cargo;               ///< the frozen cargo, or the rigid equivalent of the initial packing
   double totalInertia = 0.0;      ///< I_h + dI + I_c, kg m^2
 };
@@ -401,6 +408,12 @@ struct RollRequest {
   std::size_t hold = 0;                 ///< index into vessel.holds
   core::WorldSpec world;                ///< the cargo DEM (container replaced by the hold)
   core::PackingSpec packing;
+  /// roll.fill_step: the pour and settle take their step from these instead of world.solver
+  /// (0: the solver's): the impact speed (m/s) and the fraction of t_c. So runs at different
+  /// roll steps can start from one packing (docs/roll.md, "The step set at the impacts the
+  /// roll has"). The roll itself always takes world.solver's step.
+  double fillImpactSpeed = 0.0;
+  double fillContactTimeFraction = 0.0;
   CargoMode cargo = CargoMode::Granular;
   FrozenModel frozenModel = FrozenModel::Block;
   std::optional<double> cargoMass;      ///< kg; default: the design-draft displacement minus the hull

@@ -259,6 +259,13 @@ struct TiltSeedResult {
   /// diameter, and the tilt when it happened (rad); the fill is not included.
   double maxOverlapRatio = 0.0;
   double maxOverlapAngle = 0.0;
+  /// The fastest normal approach of a touching contact over the tilt (m/s,
+  /// core::StepEvents::maxApproachSpeed; the fill not included), the tilt when it happened
+  /// (rad), and the steps that contact lasts, t_c(v)/dt (core::contactTimeAt; 0 when
+  /// nothing approached): the check of the step against the impacts the seed had.
+  double maxApproachSpeed = 0.0;
+  double maxApproachAngle = 0.0;
+  double fastestContactSteps = 0.0;
 };
 
 struct TiltResult {
@@ -268,6 +275,8 @@ struct TiltResult {
   std::string caseFile;
   nlohmann::json caseDocument;        ///< the case as run (after --set edits)
   double timeStep = 0.0;              ///< s
+  double contactTime = 0.0;           ///< s: the shortest t_c at impactSpeed, the step's basis
+  double impactSpeed = 0.0;           ///< m/s: solver.impact_speed_m_s
   std::vector<std::array<double, 4>> wallSegments;  ///< box frame, m: ax, ay, bx, by
   bool complete = true;               ///< false: cancelled, only the finished seeds
   std::vector<TiltSeedResult> seeds;

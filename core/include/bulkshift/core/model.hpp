@@ -96,6 +96,13 @@ class Model {
   double discThickness = 0.0;
 };
 
+/// The shortest contact time (s) over the model's pairs at impact speed v (> 0): t_c at
+/// solver.impactSpeed scaled by (v / impactSpeed)^(-1/5) for the Hertz and seed laws (the
+/// Hertz impact's t_c ~ v^-1/5), unchanged for the linear law. So contactTimeAt(m, v) / m.dt
+/// is the number of steps the fastest contact of a run lasts when v is its fastest approach
+/// (StepEvents::maxApproachSpeed).
+double contactTimeAt(const Model& m, double speed);
+
 /// Compiles and validates; throws InputError with every problem found. Warnings (an
 /// unsafe user time step) come back in `warnings`.
 std::shared_ptr<const Model> compile(const WorldSpec& spec, Diagnostics* warnings = nullptr);

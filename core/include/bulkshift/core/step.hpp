@@ -34,6 +34,11 @@ struct Profile {
 /// Observations of the last step (cleared each step).
 struct StepEvents {
   double maxOverlapRatio = 0.0;  ///< max overlap / diameter over all contacts
+  /// m/s: the fastest normal approach (-v_n, relative, at the contact point for a wall) of
+  /// a touching contact, particle-particle or particle-wall; 0 when none approaches. A
+  /// fresh impact shows its impact speed here, so a run's maximum is the speed to compare
+  /// with solver.impactSpeed, the speed the step's contact time t_c was set at.
+  double maxApproachSpeed = 0.0;
   std::uint32_t contacts = 0;    ///< touching particle-particle contacts
   std::uint32_t wallContacts = 0;
   bool overlapWarning = false;
