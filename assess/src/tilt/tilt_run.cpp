@@ -927,15 +927,13 @@ TiltResult runTilt(const TiltRequest& req, ProgressSink& progress, const CancelT
   for (auto& d : done) r.seeds.push_back(std::move(*d));
   const double limit = model->spec.solver.overlapWarning;
   for (const auto& s : r.seeds) {
-    if (s.maxApproachSpeed > 0.0) {
-      if (s.fastestContactSteps < core::kSafeContactTimeFraction) {
-        r.warnings.push_back("seed " + std::to_string(s.seed) + ": " +
-                             detail::approachWarningText(s.maxApproachSpeed,
-                                                         "at a tilt of " + detail::printNum(s.maxApproachAngle * kRadToDeg, "%.4g") + " deg",
-                                                         s.fastestContactSteps, core::kSafeContactTimeFraction,
-                                                         model->spec.solver.impactSpeed));
-        progress.warning(r.warnings.back());
-      }
+    if (s.maxApproachSpeed > 0.0 && s.fastestContactSteps < core::kSafeContactTimeFraction) {
+      r.warnings.push_back("seed " + std::to_string(s.seed) + ": " +
+                           detail::approachWarningText(s.maxApproachSpeed,
+                                                       "at a tilt of " + detail::printNum(s.maxApproachAngle * kRadToDeg, "%.4g") + " deg",
+                                                       s.fastestContactSteps, core::kSafeContactTimeFraction,
+                                                       model->spec.solver.impactSpeed));
+      progress.warning(r.warnings.back());
     }
     if (s.maxOverlapRatio > limit) {
       r.warnings.push_back("seed " + std::to_string(s.seed) + ": " +
