@@ -23,6 +23,7 @@
 
 #include "bulkshift/assess/case_io.hpp"
 #include "bulkshift/assess/progress.hpp"
+#include "bulkshift/assess/stats.hpp"
 
 namespace bulkshift::assess {
 
@@ -175,9 +176,7 @@ TiltCriteria effectiveCriteria(const TiltRequest& req);
 std::optional<std::string> windowSpeedWarning(const TiltProtocol& p, const TiltCriteria& c, double dMean,
                                               double gravity);
 
-// ---- statistics -------------------------------------------------------------------------
-/// Two-sided Student-t quantile t_{1-alpha/2, dof}, e.g. studentT(0.95, 2) = 4.303.
-double studentT(double confidence, int dof);
+// ---- statistics (studentT, sampleStats: stats.hpp) ---------------------------------------
 
 /// Statistics of one angle over the seeds (rad). Seeds where it was not found are left out
 /// of the statistics and reported as missing.
