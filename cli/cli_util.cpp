@@ -63,6 +63,13 @@ int checkInteger(std::string_view option, int value, int lo) {
   return value;
 }
 
+int checkInteger(std::string_view option, int value, int lo, int hi) {
+  if (value < lo || value > hi)
+    throw UsageError("--" + std::string(option) + ": expected an integer from " + std::to_string(lo) + " to " +
+                     std::to_string(hi) + ", got " + std::to_string(value));
+  return value;
+}
+
 void addCheckpointIntervalOption(boost::program_options::options_description& visible) {
   visible.add_options()("checkpoint-interval",
                         boost::program_options::value<double>()->value_name("S")->default_value(

@@ -43,6 +43,8 @@ struct NumberRule {
 };
 double checkNumber(std::string_view option, double value, const NumberRule& rule);
 int checkInteger(std::string_view option, int value, int lo);
+/// As above, and <= hi: "--seeds: expected an integer from 1 to 1000, got 0".
+int checkInteger(std::string_view option, int value, int lo, int hi);
 /// Parses "V[,V...]" lists (repeatable option) of numbers > 0.
 std::vector<double> parseNumberList(std::string_view option, const std::vector<std::string>& items);
 

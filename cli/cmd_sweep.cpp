@@ -27,6 +27,9 @@ void defineSweep(CommandOptions& opts) {
       ("cargo", po::value<std::string>()->value_name("frozen,granular")->default_value("frozen,granular"), "cargo models")
       ("duration", po::value<double>()->value_name("T"), "simulated time per case, s (overrides /roll/duration_s)")
       ("jobs", po::value<int>()->value_name("N")->default_value(1), "cases run at the same time (one thread each)")
+      ("seeds", po::value<int>()->value_name("N")->default_value(1),
+       "fills per case, seeds fill.seed, fill.seed+1, ... (granular cargo; frozen with frozen_model packing): "
+       "an ensemble, with its statistics in DIR/ensemble.csv")
       ("critical-amplitude", po::bool_switch(), "also find the critical wave amplitude at every frequency (M3)")
       ("resume", po::bool_switch(), "continue an interrupted sweep in --out (a sweep always does: finished cases are read back, not rerun)")
       ("tabulate", po::bool_switch(), "run nothing: write the table and plots of the cases already finished in --out (the others are \"pending\")")
@@ -80,6 +83,7 @@ int runSweep(const po::variables_map& vm) {
   }
   if (vm.count("duration")) req.duration = checkNumber("duration", vm["duration"].as<double>(), {NumberRule::Kind::Positive});
   req.jobs = checkInteger("jobs", vm["jobs"].as<int>(), 1);
+  req.fills = checkInteger("seeds", vm["seeds"].as<int>(), 1, 1000);
   req.criticalAmplitude = vm["critical-amplitude"].as<bool>();
   req.checkpointInterval = checkpointInterval(vm);
   req.tabulateOnly = vm["tabulate"].as<bool>();
@@ -114,20 +118,48 @@ int runSweep(const po::variables_map& vm) {
   if (r.continued > 0) std::printf(", %d of those run continued from a checkpoint", r.continued);
   if (group.size() > 1) std::printf(" on %d MPI ranks", group.size());
   std::printf(", %s\n", args.casePath.c_str());
-  std::printf("%-9s %8s %9s %10s %10s %9s %s\n", "cargo", "w", "A", "peak", "mean amp", "bias", "capsize");
+  const bool fills = req.fills > 1;
+  std::printf("%-9s %8s %9s%s %10s %10s %9s %s\n", "cargo", "w", "A", fills ? "   seed" : "", "peak", "mean amp", "bias",
+              "capsize");
   for (const auto& row : r.rows) {
     const auto& j = row.result;
     const char* cargo = row.cargo == assess::CargoMode::Granular ? "granular" : "frozen";
+    char seed[32] = "";
+    if (fills) std::snprintf(seed, sizeof seed, " %6s", row.fillSeed ? std::to_string(*row.fillSeed).c_str() : "-");
     if (!row.done()) {
-      std::printf("%-9s %8.4g %9.4g %10s %10s %9s %s\n", cargo, row.omega, row.amplitude, "-", "-", "-", "pending");
+      std::printf("%-9s %8.4g %9.4g%s %10s %10s %9s %s\n", cargo, row.omega, row.amplitude, seed, "-", "-", "-",
+                  "pending");
       continue;
     }
     auto d = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : std::nan(""); };
-    std::printf("%-9s %8.4g %9.4g %10.2f %10.2f %9.2f %s\n", cargo, row.omega, row.amplitude, d("max_abs_roll_deg"),
-                d("mean_roll_amplitude_deg"), d("roll_bias_deg"),
+    std::printf("%-9s %8.4g %9.4g%s %10.2f %10.2f %9.2f %s\n", cargo, row.omega, row.amplitude, seed,
+                d("max_abs_roll_deg"), d("mean_roll_amplitude_deg"), d("roll_bias_deg"),
                 j.value("capsized", false) ? ("at " + std::to_string(d("capsize_time_s")) + " s").c_str() : "no");
   }
+  if (fills) {
+    // Over each case's finished fills: mean +/- the 95 % half-width of the mean (Student's t).
+    const nlohmann::json t = r.toJson();
+    std::printf("ensembles over %d fills (mean +/- 95 %% half-width of the mean)\n", req.fills);
+    std::printf("%-9s %8s %9s %5s %16s %16s %16s %s\n", "cargo", "w", "A", "n", "peak", "mean amp", "bias", "capsized");
+    for (const auto& e : t["ensembles"]) {
+      auto pm = [&](const char* k) {
+        const auto& q = e[k];
+        char b[48];
+        if (!q["mean"].is_number()) return std::string("-");
+        if (q["ci95_half_width"].is_number())
+          std::snprintf(b, sizeof b, "%.2f +/- %.2f", q["mean"].get<double>(), q["ci95_half_width"].get<double>());
+        else
+          std::snprintf(b, sizeof b, "%.2f", q["mean"].get<double>());
+        return std::string(b);
+      };
+      std::printf("%-9s %8.4g %9.4g %5d %16s %16s %16s %d\n", e["cargo"].get<std::string>().c_str(),
+                  e["omega_rad_per_s"].get<double>(), e["amplitude_m"].get<double>(), e["finished"].get<int>(),
+                  pm("max_abs_roll_deg").c_str(), pm("mean_roll_amplitude_deg").c_str(), pm("roll_bias_deg").c_str(),
+                  e["capsized"].get<int>());
+    }
+  }
   std::printf("table     %s\n", (std::filesystem::path(args.outDir) / "sweep.csv").string().c_str());
+  if (fills) std::printf("ensembles %s\n", (std::filesystem::path(args.outDir) / "ensemble.csv").string().c_str());
   std::fflush(stdout);
   if (!args.jsonPath.empty()) writeJsonFile(args.jsonPath, r.toJson());
   return kExitOk;

@@ -17,6 +17,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <cstdint>
 #include <thread>
 
 #include "bulkshift/assess/sweep_grid.hpp"
@@ -65,6 +66,12 @@ SweepPage::SweepPage(Project& project, QWidget* parent) : QWidget(parent), m_pro
   m_jobs->setRange(1, 64);
   m_jobs->setValue(static_cast<int>(std::max(1u, std::thread::hardware_concurrency() / 2)));
   m_jobs->setToolTip(tr("Cases run at the same time, one thread each (results do not depend on it)"));
+  m_fills = new QSpinBox(this);
+  m_fills->setRange(1, 1000);
+  m_fills->setValue(1);
+  m_fills->setToolTip(tr("Fills per case, seeds fill.seed, fill.seed + 1, ... (bulkshift sweep --seeds): an ensemble over "
+                         "packings for the granular cargo (where it flows, one run is one draw from a spread); the "
+                         "statistics are in ensemble.csv"));
   m_outDir = new QLineEdit(this);
   m_outDir->setToolTip(tr("The sweep folder: sweep.csv, sweep.json, the plots and cases/ (finished cases are resumed)"));
   form->addRow(tr("w (rad/s)"), m_omegas);
@@ -72,6 +79,7 @@ SweepPage::SweepPage(Project& project, QWidget* parent) : QWidget(parent), m_pro
   form->addRow(tr("cargo"), cargo);
   form->addRow(tr("duration"), m_duration);
   form->addRow(tr("jobs"), m_jobs);
+  form->addRow(tr("fills per case"), m_fills);
   form->addRow(tr("folder"), m_outDir);
   outer->addLayout(form);
   auto* bar = new QHBoxLayout;
@@ -99,9 +107,9 @@ SweepPage::SweepPage(Project& project, QWidget* parent) : QWidget(parent), m_pro
   m_responseGranular->setToolTip(tr("Roll response against wave frequency, granular cargo"));
   m_criticalPlot = new SvgView(plots);
   m_criticalPlot->setToolTip(tr("Critical wave amplitude A_crit against w (capsize margin M3)"));
-  m_table = new QTableWidget(0, 7, split);
-  m_table->setHorizontalHeaderLabels({tr("cargo"), tr("w (rad/s)"), tr("A (m)"), tr("peak (deg)"), tr("mean amplitude (deg)"),
-                                      tr("capsized"), tr("A_crit (m)")});
+  m_table = new QTableWidget(0, 8, split);
+  m_table->setHorizontalHeaderLabels({tr("cargo"), tr("w (rad/s)"), tr("A (m)"), tr("fill seed"), tr("peak (deg)"),
+                                      tr("mean amplitude (deg)"), tr("capsized"), tr("A_crit (m)")});
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   m_table->verticalHeader()->setVisible(false);
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -182,6 +190,7 @@ bool SweepPage::start(bool tabulateOnly, QString* error) {
   for (const auto& [key, value] : m_project.document().items()) req.sets.push_back("/" + key + "=" + value.dump());
   req.duration = m_duration->value();
   req.jobs = m_jobs->value();
+  req.fills = m_fills->value();
   req.criticalAmplitude = m_critical->isChecked();
   req.outDir = dir.toStdString();
   req.tabulateOnly = tabulateOnly;
@@ -258,16 +267,19 @@ void SweepPage::showSweep(const nlohmann::json& sweep, const QString& dir) {
   for (const auto& c : sweep["cases"]) {
     const int row = m_table->rowCount();
     m_table->insertRow(row);
+    const QString seed = c.contains("fill_seed") && c["fill_seed"].is_number_unsigned()
+                             ? QString::number(c["fill_seed"].get<std::uint64_t>())
+                             : QStringLiteral("-");
     if (c.value("status", std::string("done")) == "pending") {
       const QStringList cells{QString::fromStdString(c.value("cargo", std::string())), num(c, "omega_rad_per_s"),
-                              num(c, "amplitude_m"), tr("pending"), QStringLiteral("-"), QStringLiteral("-"),
+                              num(c, "amplitude_m"), seed, tr("pending"), QStringLiteral("-"), QStringLiteral("-"),
                               QStringLiteral("-")};
       for (int k = 0; k < cells.size(); ++k) m_table->setItem(row, k, new QTableWidgetItem(cells[k]));
       continue;
     }
     const auto& crit = c.contains("m3_critical_amplitude") ? c["m3_critical_amplitude"] : nlohmann::json();
     const QStringList cells{QString::fromStdString(c.value("cargo", std::string())), num(c, "omega_rad_per_s"),
-                            num(c, "amplitude_m"), num(c, "max_abs_roll_deg"), num(c, "mean_roll_amplitude_deg"),
+                            num(c, "amplitude_m"), seed, num(c, "max_abs_roll_deg"), num(c, "mean_roll_amplitude_deg"),
                             c.value("capsized", false) ? tr("YES at %1 s").arg(num(c, "capsize_time_s")) : tr("no"),
                             crit.is_object() ? (crit.value("found", false) ? num(crit, "critical_amplitude_m")
                                                                            : tr("> %1").arg(num(crit, "safe_below_m")))

@@ -67,6 +67,7 @@ class SweepPage final : public QWidget {
   QCheckBox *m_frozen = nullptr, *m_granular = nullptr, *m_critical = nullptr;
   QDoubleSpinBox* m_duration = nullptr;
   QSpinBox* m_jobs = nullptr;
+  QSpinBox* m_fills = nullptr;
   QPushButton *m_run = nullptr, *m_tabulate = nullptr;
   SvgView *m_response = nullptr, *m_responseGranular = nullptr, *m_criticalPlot = nullptr;
   QTableWidget* m_table = nullptr;

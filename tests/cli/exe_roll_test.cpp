@@ -450,6 +450,92 @@ TEST(ExeSweep, TableCarriesEachGranularCasesLargestOverlap) {
   }
 }
 
+// Fills: an ensemble over packings. The first fill is the case itself (a finished sweep is
+// extended, not rerun); fill k is the case with /fill/seed + k, exactly; a frozen block cargo
+// is not poured and has one row; the statistics are those of the fills' own results (mean,
+// sample standard deviation, t_{0.975,2} = 4.303 times s / sqrt(3)), computed here again.
+TEST(ExeSweep, FillsMakeAnEnsembleWhoseFirstFillIsTheCaseItself) {
+  Sandbox s;
+  s.write("vessel.json", kTinyVessel);
+  s.write("case.json", kTinyCase);
+  const std::vector<std::string> grid{"sweep", "case.json", "--omega", "4.0", "--amplitude", "0.01", "--cargo", "frozen,granular"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = grid;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return s.run(a);
+  };
+  const Outcome plain = with({"--out", "sw"});
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "sw/ensemble.csv"));
+  const std::string plainGranular = slurp(s.dir() / "sw/cases/granular_A0.01_w4/roll.csv");
+  const Outcome ens = with({"--seeds", "3", "--jobs", "2", "--out", "sw"});
+  ASSERT_EQ(ens.code, 0) << ens.err;
+  EXPECT_NE(ens.out.find("4 cases (2 run, 2 resumed)"), std::string::npos) << ens.out;
+  EXPECT_NE(ens.out.find("ensembles over 3 fills"), std::string::npos) << ens.out;
+  EXPECT_EQ(slurp(s.dir() / "sw/cases/granular_A0.01_w4/roll.csv"), plainGranular);
+  // Fill 2 (seed 4) is the plain case at seed 4, byte for byte.
+  const Outcome four = s.run({"sweep", "case.json", "--omega", "4.0", "--amplitude", "0.01", "--cargo", "granular", "--set",
+                              "/fill/seed=4", "--out", "s4"});
+  ASSERT_EQ(four.code, 0) << four.err;
+  EXPECT_TRUE(slurp(s.dir() / "s4/cases/granular_A0.01_w4/roll.csv") == slurp(s.dir() / "sw/cases/granular_A0.01_w4_seed4/roll.csv"));
+  const auto r4 = nlohmann::json::parse(slurp(s.dir() / "sw/cases/granular_A0.01_w4_seed4/result.json"));
+  EXPECT_EQ(r4["case_document"]["fill"]["seed"], 4);
+
+  const auto j = nlohmann::json::parse(slurp(s.dir() / "sw/sweep.json"));
+  EXPECT_EQ(j["fills_per_case"], 3);
+  ASSERT_EQ(j["cases"].size(), 4u);
+  EXPECT_TRUE(j["cases"][0]["fill_seed"].is_null());  // frozen block: not poured
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(j["cases"][1 + k]["fill_seed"], 2 + k);
+  ASSERT_EQ(j["ensembles"].size(), 2u);
+  const auto& fz = j["ensembles"][0];
+  EXPECT_EQ(fz["fills"], 1);
+  EXPECT_TRUE(fz["max_abs_roll_deg"]["std"].is_null());
+  EXPECT_EQ(fz["max_abs_roll_deg"]["mean"], j["cases"][0]["max_abs_roll_deg"]);
+  const auto& g = j["ensembles"][1];
+  EXPECT_EQ(g["cargo"], "granular");
+  EXPECT_EQ(g["fills"], 3);
+  EXPECT_EQ(g["finished"], 3);
+  EXPECT_EQ(g["folders"][2], "cases/granular_A0.01_w4_seed4");
+  const std::string csv = slurp(s.dir() / "sw/ensemble.csv");
+  const std::string head = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(head.rfind("cargo,omega_rad_per_s,amplitude_m,fills,finished,capsized,max_abs_roll_deg_mean,", 0), 0u) << head;
+  for (const char* q : {"max_abs_roll_deg", "mean_roll_amplitude_deg", "roll_bias_deg"}) {
+    double v[3], sum = 0;
+    for (int k = 0; k < 3; ++k) {
+      const auto r = nlohmann::json::parse(
+          slurp(s.dir() / "sw/cases" / (k == 0 ? std::string("granular_A0.01_w4") : "granular_A0.01_w4_seed" + std::to_string(2 + k)) /
+                "result.json"));
+      v[k] = r[q].get<double>();
+      EXPECT_EQ(g[q]["per_fill"][k].get<double>(), v[k]) << q;
+      sum += v[k];
+    }
+    // Different packings give different rolls: an ensemble of one run three times would not.
+    EXPECT_TRUE(v[0] != v[1] && v[1] != v[2]) << q;
+    const double mean = sum / 3, sd = std::sqrt(((v[0] - mean) * (v[0] - mean) + (v[1] - mean) * (v[1] - mean) +
+                                                 (v[2] - mean) * (v[2] - mean)) / 2);
+    // Same operations, possibly in another order: to round-off.
+    EXPECT_NEAR(g[q]["mean"].get<double>(), mean, 1e-12) << q;
+    EXPECT_NEAR(g[q]["std"].get<double>(), sd, 1e-12) << q;
+    EXPECT_NEAR(g[q]["ci95_half_width"].get<double>(), 4.302653 * sd / std::sqrt(3.0), 1e-6 * sd) << q;
+    EXPECT_EQ(g[q]["min"].get<double>(), *std::min_element(v, v + 3)) << q;
+    EXPECT_EQ(g[q]["max"].get<double>(), *std::max_element(v, v + 3)) << q;
+    char want[96];
+    std::snprintf(want, sizeof want, ",%.4f,%.4f", mean, sd);
+    if (std::string(q) == "max_abs_roll_deg") {
+      const std::string row = csv.substr(csv.find("granular,4,0.01,3,3,0,"));
+      EXPECT_EQ(row.find(want), std::string("granular,4,0.01,3,3,0").size()) << row << " / " << want;
+    }
+  }
+  // The table's rows carry the seed (empty for the frozen block).
+  const std::string table = slurp(s.dir() / "sw/sweep.csv");
+  EXPECT_NE(table.find("\nfrozen,4,0.01,,done,"), std::string::npos) << table;
+  EXPECT_NE(table.find("\ngranular,4,0.01,3,done,"), std::string::npos) << table;
+
+  const Outcome none = with({"--seeds", "0", "--out", "bad"});
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("--seeds: expected an integer from 1 to 1000, got 0"), std::string::npos) << none.err;
+}
+
 TEST(ExeSweep, ParallelResumableAndIndependentOfJobs) {
   Sandbox s;
   const std::vector<std::string> base{"sweep", kExample, "--omega", "4.0:4.4:0.2", "--amplitude", "0.005,0.01",

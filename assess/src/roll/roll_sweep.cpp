@@ -17,6 +17,7 @@
 #include "bulkshift/assess/output_dir.hpp"
 #include "../resume_io.hpp"
 #include "bulkshift/assess/roll.hpp"
+#include "bulkshift/assess/stats.hpp"
 #include "bulkshift/assess/sweep.hpp"
 #include "bulkshift/core/checkpoint.hpp"
 #include "bulkshift/core/diagnostics.hpp"
@@ -31,10 +32,12 @@ namespace {
 
 std::string cargoText(CargoMode c) { return c == CargoMode::Granular ? "granular" : "frozen"; }
 
-std::string caseName(CargoMode c, double a, double w) {
-  char b[96];
+/// The case's folder: "granular_A0.01_w4.4" for the case itself (fill 0), with "_seed<S>" for
+/// the other fills of an ensemble.
+std::string caseName(CargoMode c, double a, double w, int fill, std::uint64_t seed) {
+  char b[128];
   std::snprintf(b, sizeof b, "%s_A%.5g_w%.5g", cargoText(c).c_str(), a, w);
-  return b;
+  return fill == 0 ? std::string(b) : std::string(b) + "_seed" + std::to_string(seed);
 }
 
 std::string num(double x) {
@@ -135,20 +138,76 @@ svg::LinePlot plot(std::string title, std::string xLabel, std::string yLabel) {
   return p;
 }
 
+/// The rows of one ensemble: [first, second) of consecutive rows with the same cargo,
+/// amplitude and frequency (every fill of one case), in table order.
+std::vector<std::pair<std::size_t, std::size_t>> ensembleGroups(const std::vector<SweepRow>& rows) {
+  std::vector<std::pair<std::size_t, std::size_t>> g;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (!g.empty()) {
+      const SweepRow& p = rows[g.back().first];
+      if (p.cargo == rows[k].cargo && p.amplitude == rows[k].amplitude && p.omega == rows[k].omega) {
+        g.back().second = k + 1;
+        continue;
+      }
+    }
+    g.emplace_back(k, k + 1);
+  }
+  return g;
+}
+
+/// The quantities an ensemble summarises, by their name in the table and how each is read
+/// from a case's result.json (NaN where a case has none, or is pending).
+struct EnsembleQuantity {
+  const char* name;
+  const char* csvFormat;
+  double (*read)(const nlohmann::json&);
+};
+const EnsembleQuantity kEnsembleQuantities[] = {
+    {"max_abs_roll_deg", "%.4f", [](const nlohmann::json& j) { return field(j, "max_abs_roll_deg"); }},
+    {"mean_roll_amplitude_deg", "%.4f", [](const nlohmann::json& j) { return field(j, "mean_roll_amplitude_deg"); }},
+    {"roll_bias_deg", "%.4f", [](const nlohmann::json& j) { return field(j, "roll_bias_deg"); }},
+    {"cargo_com_shift_x_m", "%.6g", [](const nlohmann::json& j) { return first(j, "cargo_com_shift_m"); }},
+};
+
+SampleStats groupStats(const std::vector<SweepRow>& rows, std::pair<std::size_t, std::size_t> g, const EnsembleQuantity& q) {
+  std::vector<std::optional<double>> v;
+  for (std::size_t k = g.first; k < g.second; ++k)
+    if (rows[k].done()) v.push_back(q.read(rows[k].result));
+  return sampleStats(v);
+}
+
 /// The mean amplitude and the absolute peak against w of one cargo at one amplitude, with a
-/// marker at each case (a pending case is a gap).
-void responseSeries(const std::vector<SweepRow>& rows, CargoMode c, double a, svg::Series& mean, svg::Series& peak) {
+/// marker at each case (a pending case is a gap). With fills, the line is the mean over each
+/// case's finished fills and `fillsMean` / `fillsPeak` get a dot per fill (no line).
+void responseSeries(const std::vector<SweepRow>& rows, CargoMode c, double a, svg::Series& mean, svg::Series& peak,
+                    svg::Series* fillsMean = nullptr, svg::Series* fillsPeak = nullptr) {
   peak.label = "";
   peak.dashed = true;
   mean.points = peak.points = true;
-  for (const auto& r : rows)
-    if (r.cargo == c && r.amplitude == a) {
-      mean.x.push_back(r.omega);
-      peak.x.push_back(r.omega);
-      mean.y.push_back(field(r.result, "mean_roll_amplitude_deg"));
-      peak.y.push_back(field(r.result, "max_abs_roll_deg"));
+  for (const auto& g : ensembleGroups(rows)) {
+    const SweepRow& r = rows[g.first];
+    if (r.cargo != c || r.amplitude != a) continue;
+    mean.x.push_back(r.omega);
+    peak.x.push_back(r.omega);
+    mean.y.push_back(groupStats(rows, g, kEnsembleQuantities[1]).mean);
+    peak.y.push_back(groupStats(rows, g, kEnsembleQuantities[0]).mean);
+    if (!fillsMean || !fillsPeak || g.second - g.first < 2) continue;
+    for (std::size_t k = g.first; k < g.second; ++k) {
+      // each dot alone: a NaN after it breaks the line
+      for (svg::Series* s : {fillsMean, fillsPeak}) s->x.insert(s->x.end(), {rows[k].omega, std::nan("")});
+      fillsMean->y.insert(fillsMean->y.end(), {field(rows[k].result, "mean_roll_amplitude_deg"), std::nan("")});
+      fillsPeak->y.insert(fillsPeak->y.end(), {field(rows[k].result, "max_abs_roll_deg"), std::nan("")});
     }
+  }
+  if (fillsMean && fillsPeak) {
+    fillsMean->points = fillsPeak->points = true;
+    fillsMean->color = fillsPeak->color = mean.color;
+    fillsMean->label = fillsPeak->label = "";
+  }
 }
+
+/// The JSON number x, or null for NaN.
+nlohmann::json jnum(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 }  // namespace
 
@@ -164,12 +223,14 @@ nlohmann::json SweepResult::toJson() const {
   j["schema"] = "bulkshift.sweep-result/1";
   j["complete"] = complete();
   j["pending_cases"] = pending();
+  j["fills_per_case"] = fills;
   auto& rs = j["cases"] = nlohmann::json::array();
   for (const auto& r : rows) {
     nlohmann::json c;
     c["cargo"] = cargoText(r.cargo);
     c["omega_rad_per_s"] = r.omega;
     c["amplitude_m"] = r.amplitude;
+    c["fill_seed"] = r.fillSeed ? nlohmann::json(*r.fillSeed) : nlohmann::json(nullptr);
     c["folder"] = "cases/" + r.name;
     c["status"] = r.done() ? "done" : "pending";
     for (const char* k : {"max_abs_roll_deg", "mean_roll_amplitude_deg", "roll_bias_deg", "capsized", "capsize_time_s",
@@ -178,6 +239,38 @@ nlohmann::json SweepResult::toJson() const {
                           "max_approach_speed_m_s", "fastest_contact_steps", "time_step_s", "trial_step"})
       c[k] = r.done() && r.result.contains(k) ? r.result[k] : nullptr;
     rs.push_back(c);
+  }
+  if (fills > 1) {
+    auto& es = j["ensembles"] = nlohmann::json::array();
+    for (const auto& g : ensembleGroups(rows)) {
+      const SweepRow& r0 = rows[g.first];
+      nlohmann::json e;
+      e["cargo"] = cargoText(r0.cargo);
+      e["omega_rad_per_s"] = r0.omega;
+      e["amplitude_m"] = r0.amplitude;
+      e["fills"] = g.second - g.first;
+      int finished = 0, capsized = 0;
+      nlohmann::json seeds = nlohmann::json::array(), folders = nlohmann::json::array();
+      for (std::size_t k = g.first; k < g.second; ++k) {
+        finished += rows[k].done();
+        capsized += rows[k].done() && rows[k].result.value("capsized", false);
+        seeds.push_back(rows[k].fillSeed ? nlohmann::json(*rows[k].fillSeed) : nlohmann::json(nullptr));
+        folders.push_back("cases/" + rows[k].name);
+      }
+      e["finished"] = finished;
+      e["capsized"] = capsized;
+      e["fill_seeds"] = seeds;
+      e["folders"] = folders;
+      for (const auto& q : kEnsembleQuantities) {
+        const SampleStats st = groupStats(rows, g, q);
+        nlohmann::json per = nlohmann::json::array();
+        for (std::size_t k = g.first; k < g.second; ++k) per.push_back(rows[k].done() ? jnum(q.read(rows[k].result)) : nullptr);
+        e[q.name] = {{"mean", jnum(st.mean)},       {"std", jnum(st.stdev)}, {"ci95_half_width", jnum(st.ci95Half)},
+                     {"min", jnum(st.min)},         {"max", jnum(st.max)},   {"count", st.count},
+                     {"per_fill", per}};
+      }
+      es.push_back(e);
+    }
   }
   return j;
 }
@@ -216,6 +309,11 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
     d.error("sweep", "expected at least one frequency, one amplitude and one cargo");
     throw core::InputError(d);
   }
+  if (req.fills < 1 || req.fills > 1000) {
+    core::Diagnostics d;
+    d.error("sweep: fills", "expected a number of fills per case from 1 to 1000, got " + std::to_string(req.fills));
+    throw core::InputError(d);
+  }
   const int rank = group.rank(), ranks = std::max(1, group.size());
   // The case is read (and every problem reported) before any run; every rank does the same,
   // so a bad case stops them all alike before the collective below.
@@ -246,52 +344,66 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
   // The grid in table order; case k belongs to rank k mod ranks. A case of this rank is
   // resumed when its result.json exists and was made from the same case document (so a
   // changed --duration or --set reruns it rather than mixing two sweeps).
+  // With fills, each fill-dependent case is followed by its other fills (seeds after the
+  // case's own); a cargo that is not poured (frozen block) has one.
   SweepResult out;
+  out.fills = req.fills;
   std::vector<RollRequest> requests;
   std::vector<std::size_t> mine;
   for (CargoMode c : req.cargoes)
     for (double a : req.amplitudes)
-      for (double w : req.omegas) {
-        const std::size_t k = out.rows.size();
-        SweepRow r;
-        r.cargo = c;
-        r.amplitude = a;
-        r.omega = w;
-        r.name = caseName(c, a, w);
-        std::vector<std::string> s = sets;
-        s.push_back("+/cargo/mode=\"" + cargoText(c) + "\"");
-        s.push_back("+/wave/omega_rad_per_s=" + num(w));
-        s.push_back("+/wave/amplitude_m=" + num(a));
-        if (req.criticalAmplitude && a == req.amplitudes.front()) s.push_back("+/margins/critical_amplitude/enabled=true");
-        // Every rank reads every case, so that a case the parser rejects stops all of them
-        // here, before the collective below.
-        RollRequest q = loadRollCase(req.casePath, s);
-        q.outDir = (dir / "cases" / r.name).string();
-        if (!req.tabulateOnly && static_cast<int>(k % static_cast<std::size_t>(ranks)) == rank) {
-          r.resumed = madeFrom(readResult(dir / "cases" / r.name / "result.json"), q.document);
-          // An unfinished case: a cancel leaves its checkpoint in its folder, and a case
-          // interrupted so continues from there (bit-identical to an uninterrupted run). A
-          // checkpoint of another case document (a changed --duration or --set) or a damaged
-          // one is removed and the case runs from the start.
-          const fs::path ck = dir / "cases" / r.name / resume::kFileName;
-          if (!r.resumed) {
-            q.checkpointPath = ck.string();
-            q.checkpointInterval = req.checkpointInterval;
-            std::error_code ec;
-            if (fs::exists(ck, ec)) {
-              if (resume::readable(ck.string(), "roll", resume::fingerprint(q.document, "roll"))) {
-                q.resumeFrom = ck.string();
-                r.continued = true;
-              } else {
-                fs::remove(ck, ec);
+      for (double w : req.omegas)
+        for (int fill = 0, fills = 1; fill < fills; ++fill) {
+          const std::size_t k = out.rows.size();
+          SweepRow r;
+          r.cargo = c;
+          r.amplitude = a;
+          r.omega = w;
+          r.fill = fill;
+          std::vector<std::string> s = sets;
+          s.push_back("+/cargo/mode=\"" + cargoText(c) + "\"");
+          s.push_back("+/wave/omega_rad_per_s=" + num(w));
+          s.push_back("+/wave/amplitude_m=" + num(a));
+          // The critical amplitude of the case itself only (every fill's would multiply its runs).
+          if (req.criticalAmplitude && a == req.amplitudes.front() && fill == 0)
+            s.push_back("+/margins/critical_amplitude/enabled=true");
+          if (fill > 0) {  // the seed after the case's own (fill 0, k - fill rows back)
+            const SweepRow& own = out.rows[k - static_cast<std::size_t>(fill)];
+            s.push_back("+/fill/seed=" + std::to_string(own.fillSeed.value() + static_cast<std::uint64_t>(fill)));
+          }
+          // Every rank reads every case, so that a case the parser rejects stops all of them
+          // here, before the collective below.
+          RollRequest q = loadRollCase(req.casePath, s);
+          const bool poured = c == CargoMode::Granular || q.frozenModel == FrozenModel::Packing;
+          if (poured) r.fillSeed = q.packing.seed;
+          if (fill == 0 && poured) fills = req.fills;
+          r.name = caseName(c, a, w, fill, q.packing.seed);
+          q.outDir = (dir / "cases" / r.name).string();
+          if (!req.tabulateOnly && static_cast<int>(k % static_cast<std::size_t>(ranks)) == rank) {
+            r.resumed = madeFrom(readResult(dir / "cases" / r.name / "result.json"), q.document);
+            // An unfinished case: a cancel leaves its checkpoint in its folder, and a case
+            // interrupted so continues from there (bit-identical to an uninterrupted run). A
+            // checkpoint of another case document (a changed --duration or --set) or a damaged
+            // one is removed and the case runs from the start.
+            const fs::path ck = dir / "cases" / r.name / resume::kFileName;
+            if (!r.resumed) {
+              q.checkpointPath = ck.string();
+              q.checkpointInterval = req.checkpointInterval;
+              std::error_code ec;
+              if (fs::exists(ck, ec)) {
+                if (resume::readable(ck.string(), "roll", resume::fingerprint(q.document, "roll"))) {
+                  q.resumeFrom = ck.string();
+                  r.continued = true;
+                } else {
+                  fs::remove(ck, ec);
+                }
               }
             }
+            mine.push_back(k);
           }
-          mine.push_back(k);
+          requests.push_back(std::move(q));
+          out.rows.push_back(std::move(r));
         }
-        requests.push_back(std::move(q));
-        out.rows.push_back(std::move(r));
-      }
 
   SharedProgress shared(progress, mine.size());
   std::atomic<std::size_t> next{0};
@@ -384,14 +496,14 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
   // The table.
   {
     std::ostringstream o;
-    o << "cargo,omega_rad_per_s,amplitude_m,status,max_abs_roll_deg,mean_roll_amplitude_deg,roll_bias_deg,capsized,"
+    o << "cargo,omega_rad_per_s,amplitude_m,fill_seed,status,max_abs_roll_deg,mean_roll_amplitude_deg,roll_bias_deg,capsized,"
          "capsize_time_s,dominant_frequency_rad_per_s,cargo_com_shift_x_m,energy_residual_fraction,critical_amplitude_m,"
          "flow_onset_roll_deg,max_overlap_ratio,max_approach_speed_m_s,fastest_contact_steps,time_step_s,trial_step_kept\n";
     for (const auto& r : out.rows) {
       const auto& j = r.result;
-      char head[160];
-      std::snprintf(head, sizeof head, "%s,%.6g,%.6g,%s", cargoText(r.cargo).c_str(), r.omega, r.amplitude,
-                    r.done() ? "done" : "pending");
+      char head[192];
+      std::snprintf(head, sizeof head, "%s,%.6g,%.6g,%s,%s", cargoText(r.cargo).c_str(), r.omega, r.amplitude,
+                    r.fillSeed ? std::to_string(*r.fillSeed).c_str() : "", r.done() ? "done" : "pending");
       if (!r.done()) {
         o << head << ",,,,,,,,,,,,,,,\n";
         continue;
@@ -420,9 +532,37 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
     core::writeFileAtomic((dir / "sweep.csv").string(), o.str());
     core::writeFileAtomic((dir / "sweep.json").string(), out.toJson().dump(2) + "\n");
   }
+  // The ensembles: one row per (cargo, A, w), statistics over its finished fills.
+  if (req.fills > 1) {
+    std::ostringstream o;
+    o << "cargo,omega_rad_per_s,amplitude_m,fills,finished,capsized";
+    for (const auto& q : kEnsembleQuantities)
+      for (const char* st : {"mean", "std", "ci95_half_width", "min", "max"}) o << ',' << q.name << '_' << st;
+    o << '\n';
+    for (const auto& g : ensembleGroups(out.rows)) {
+      const SweepRow& r0 = out.rows[g.first];
+      int finished = 0, capsized = 0;
+      for (std::size_t k = g.first; k < g.second; ++k) {
+        finished += out.rows[k].done();
+        capsized += out.rows[k].done() && out.rows[k].result.value("capsized", false);
+      }
+      char head[160];
+      std::snprintf(head, sizeof head, "%s,%.6g,%.6g,%zu,%d,%d", cargoText(r0.cargo).c_str(), r0.omega, r0.amplitude,
+                    g.second - g.first, finished, capsized);
+      o << head;
+      for (const auto& q : kEnsembleQuantities) {
+        const SampleStats st = groupStats(out.rows, g, q);
+        for (double x : {st.mean, st.stdev, st.ci95Half, st.min, st.max}) o << ',' << csvNum(x, q.csvFormat);
+      }
+      o << '\n';
+    }
+    core::writeFileAtomic((dir / "ensemble.csv").string(), o.str());
+  }
   // Response against w per cargo (the seed's Fig. 5), one colour per amplitude.
+  const std::string key = req.fills > 1 ? " (" + std::to_string(req.fills) + "-fill mean: solid mean amplitude, dashed peak; dots: fills)"
+                                        : std::string(kResponseKey);
   for (CargoMode c : req.cargoes) {
-    svg::LinePlot p = plot("Roll response, " + cargoText(c) + " cargo" + kResponseKey, kOmegaAxis, "roll (deg)");
+    svg::LinePlot p = plot("Roll response, " + cargoText(c) + " cargo" + key, kOmegaAxis, "roll (deg)");
     int ci = 0;
     for (double a : req.amplitudes) {
       svg::Series mean, peak;
@@ -431,9 +571,11 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
       mean.label = lab;
       peak.label = "";
       mean.color = peak.color = kColours[ci++ % 8];
-      responseSeries(out.rows, c, a, mean, peak);
+      svg::Series fm, fp;
+      responseSeries(out.rows, c, a, mean, peak, &fm, &fp);
       p.series.push_back(mean);
       p.series.push_back(peak);
+      if (!fm.x.empty()) p.series.insert(p.series.end(), {fm, fp});
     }
     core::writeFileAtomic((dir / ("response_" + cargoText(c) + ".svg")).string(), p.render());
   }
@@ -441,15 +583,17 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
   for (double a : req.amplitudes) {
     char t[96];
     std::snprintf(t, sizeof t, "Roll response, A = %.4g m", a);
-    svg::LinePlot p = plot(t + std::string(kResponseKey), kOmegaAxis, "roll (deg)");
+    svg::LinePlot p = plot(t + key, kOmegaAxis, "roll (deg)");
     int ci = 0;
     for (CargoMode c : req.cargoes) {
       svg::Series mean, peak;
       mean.label = cargoText(c) + " cargo";
       mean.color = peak.color = kColours[ci++ % 8];
-      responseSeries(out.rows, c, a, mean, peak);
+      svg::Series fm, fp;
+      responseSeries(out.rows, c, a, mean, peak, &fm, &fp);
       p.series.push_back(mean);
       p.series.push_back(peak);
+      if (!fm.x.empty()) p.series.insert(p.series.end(), {fm, fp});
     }
     std::snprintf(t, sizeof t, "response_A%.5g.svg", a);
     core::writeFileAtomic((dir / t).string(), p.render());
@@ -461,7 +605,7 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
     svg::LinePlot p = plot(t, "time (s)", "roll angle (deg)");
     int ci = 0;
     for (const auto& r : out.rows) {
-      if (r.amplitude != a || !r.done()) continue;
+      if (r.amplitude != a || !r.done() || r.fill != 0) continue;  // with fills, the case's own fill
       svg::Series s;
       char lab[96];
       std::snprintf(lab, sizeof lab, "%s, w = %.4g", cargoText(r.cargo).c_str(), r.omega);

@@ -534,6 +534,15 @@ namespace bulkshift::assess {
 /// from the cases already finished in DIR; the others are rows with status "pending" (empty
 /// fields in the CSV, nulls in the JSON, gaps in the plots) and sweep.json says
 /// "complete": false. Once every case is finished the files are byte for byte a sweep's.
+/// With `fills` > 1, every case whose result depends on the fill (granular cargo; frozen cargo
+/// with frozen_model "packing") is run from that many fills, seeds fill.seed, fill.seed + 1,
+/// ...: an ensemble over packings, since where the cargo flows one run is one draw from a
+/// spread (docs/roll.md, "Ensembles over fills"). The first fill is the case itself (its folder
+/// and document are those of a sweep without fills, so a finished sweep is extended, not
+/// rerun); the others are in DIR/cases/<name>_seed<S>/. DIR/ensemble.csv and sweep.json's
+/// "ensembles" then give, per (cargo, A, w), the mean, sample standard deviation, 95 %
+/// half-width of the mean (Student's t), minimum and maximum over the finished fills; the
+/// response plots show the fills' mean as the line and every fill as a dot.
 struct SweepRequest {
   std::string casePath;
   std::vector<std::string> sets;
@@ -545,10 +554,13 @@ struct SweepRequest {
   std::string outDir;
   double checkpointInterval = 0.0;         ///< s of wall time: each running case's periodic checkpoint (RollRequest)
   bool tabulateOnly = false;               ///< run nothing: the table and plots of the finished cases in outDir
+  int fills = 1;                           ///< fills per fill-dependent case (seeds fill.seed, fill.seed + 1, ...), 1..1000
 };
 struct SweepRow {
   CargoMode cargo = CargoMode::Frozen;
   double omega = 0.0, amplitude = 0.0;
+  int fill = 0;                             ///< 0 .. fills - 1; 0 is the case itself
+  std::optional<std::uint64_t> fillSeed;    ///< the fill's seed; none for a cargo that is not poured (frozen block)
   std::string name;                         ///< the case's folder under DIR/cases
   bool resumed = false;                     ///< read back from a finished earlier run
   bool continued = false;                   ///< run from the checkpoint of an interrupted earlier run
@@ -556,7 +568,8 @@ struct SweepRow {
   bool done() const { return result.is_object(); }
 };
 struct SweepResult {
-  std::vector<SweepRow> rows;
+  std::vector<SweepRow> rows;               ///< in table order: cargo, amplitude, frequency, fill
+  int fills = 1;                            ///< SweepRequest::fills
   int ran = 0, resumed = 0;
   int continued = 0;                        ///< of the `ran`, those continued from a checkpoint
   int pending() const;                      ///< rows without a result (only with tabulateOnly)
