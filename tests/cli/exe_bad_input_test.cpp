@@ -139,6 +139,10 @@ const std::vector<BadInput> kCatalogue = {
   {"roll/prescribed_growth_past_90.json", {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /roll/prescribed/growth_deg_per_period: expected an amplitude below 90 deg at the end of the run (it reaches "},
   {"roll/prescribed_with_initial_heel.json", {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /roll/initial_heel_deg: expected 0 or nothing (the roll is prescribed: it starts upright), got 5"},
   {"roll/prescribed_amplitude_95.json",   {"sweep", "{IN}", "--omega", "4", "--amplitude", "0.01", "--cargo", "granular", "--out", "{OUT}"}, 2, "/roll/prescribed/amplitude_deg: expected a number in (0, 90), got 95"},
+  // a sweep's grid values name its case folders, to 5 significant digits: one folder for two cases is refused
+  {"roll/negative_omega.json",            {"sweep", "{IN}", "--omega", "4.0,4", "--amplitude", "0.01", "--cargo", "frozen", "--out", "{OUT}"}, 2, "--omega: expected values distinct to 5 significant digits (they name each case's folder), got 4 twice"},
+  {"roll/negative_omega.json",            {"sweep", "{IN}", "--omega", "4", "--amplitude", "0.01,0.0100000001", "--cargo", "frozen", "--out", "{OUT}"}, 2, "--amplitude: expected values distinct to 5 significant digits (they name each case's folder), got 0.01 and 0.0100000001"},
+  {"roll/negative_omega.json",            {"sweep", "{IN}", "--omega", "4", "--amplitude", "0.01", "--cargo", "granular", "--seeds", "1001", "--out", "{OUT}"}, 2, "--seeds: expected an integer from 1 to 1000, got 1001"},
   {"roll/particles_larger_than_hold.json",{"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /particles/size: expected particles smaller than the container (0.34 m x 0.3 m), got a largest diameter of 0.6 m"},
   {"roll/time_step_above_stability.json", {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /solver/time_step_s: expected a time step <= the stability limit t_c/2 = "},
   {"roll/unknown_hold.json",              {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /hold: expected a hold name of the vessel (\"hold\") or an index 0..0, got \"no such hold\""},

@@ -314,6 +314,23 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
     d.error("sweep: fills", "expected a number of fills per case from 1 to 1000, got " + std::to_string(req.fills));
     throw core::InputError(d);
   }
+  // Each case has its own folder, named by its values to 5 significant digits (caseName): two
+  // values of a list that give one name (one given twice, or 4.4 and 4.400001) would run into
+  // one folder. Refused before anything is written.
+  for (const auto& [option, values] : {std::pair<const char*, const std::vector<double>*>{"--omega", &req.omegas},
+                                       {"--amplitude", &req.amplitudes}}) {
+    std::map<std::string, double> seen;
+    for (double x : *values) {
+      char b[48];
+      std::snprintf(b, sizeof b, "%.5g", x);
+      const auto [it, fresh] = seen.emplace(b, x);
+      if (fresh) continue;
+      core::Diagnostics d;
+      d.error(option, "expected values distinct to 5 significant digits (they name each case's folder), got " +
+                          (it->second == x ? num(x) + " twice" : num(it->second) + " and " + num(x)));
+      throw core::InputError(d);
+    }
+  }
   const int rank = group.rank(), ranks = std::max(1, group.size());
   // The case is read (and every problem reported) before any run; every rank does the same,
   // so a bad case stops them all alike before the collective below.
