@@ -197,9 +197,10 @@ bool SweepPage::start(bool tabulateOnly, QString* error) {
   m_runDir = dir;
   m_tabulating = tabulateOnly;
   const assess::CancelToken token =
-      m_panel.begin((tabulateOnly ? tr("Tabulating the finished cases of %1 case(s) in %2 ...") : tr("Running %1 case(s) in %2 ..."))
+      m_panel.begin((tabulateOnly ? tr("Tabulating the finished cases of %1 case(s)%3 in %2 ...") : tr("Running %1 case(s)%3 in %2 ..."))
                         .arg(req.omegas.size() * req.amplitudes.size() * req.cargoes.size())
-                        .arg(QDir::toNativeSeparators(dir)));
+                        .arg(QDir::toNativeSeparators(dir))
+                        .arg(req.fills > 1 ? tr(", %1 fills of each granular one").arg(req.fills) : QString()));
   updateButtons();
   emit runningChanged(true);
   m_watcher.setFuture(startSweep(std::move(req), token, m_panel.warnings()->liveSink(m_panel.runningFlag())));
