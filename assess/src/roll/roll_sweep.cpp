@@ -176,6 +176,16 @@ SampleStats groupStats(const std::vector<SweepRow>& rows, std::pair<std::size_t,
   return sampleStats(v);
 }
 
+/// Of one ensemble's fills: how many are finished, and how many of those capsized.
+std::pair<int, int> finishedAndCapsized(const std::vector<SweepRow>& rows, std::pair<std::size_t, std::size_t> g) {
+  int finished = 0, capsized = 0;
+  for (std::size_t k = g.first; k < g.second; ++k) {
+    finished += rows[k].done();
+    capsized += rows[k].done() && rows[k].result.value("capsized", false);
+  }
+  return {finished, capsized};
+}
+
 /// The mean amplitude and the absolute peak against w of one cargo at one amplitude, with a
 /// marker at each case (a pending case is a gap). With fills, the line is the mean over each
 /// case's finished fills and `fillsMean` / `fillsPeak` get a dot per fill (no line).
@@ -249,11 +259,9 @@ nlohmann::json SweepResult::toJson() const {
       e["omega_rad_per_s"] = r0.omega;
       e["amplitude_m"] = r0.amplitude;
       e["fills"] = g.second - g.first;
-      int finished = 0, capsized = 0;
+      const auto [finished, capsized] = finishedAndCapsized(rows, g);
       nlohmann::json seeds = nlohmann::json::array(), folders = nlohmann::json::array();
       for (std::size_t k = g.first; k < g.second; ++k) {
-        finished += rows[k].done();
-        capsized += rows[k].done() && rows[k].result.value("capsized", false);
         seeds.push_back(rows[k].fillSeed ? nlohmann::json(*rows[k].fillSeed) : nlohmann::json(nullptr));
         folders.push_back("cases/" + rows[k].name);
       }
@@ -558,11 +566,7 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
     o << '\n';
     for (const auto& g : ensembleGroups(out.rows)) {
       const SweepRow& r0 = out.rows[g.first];
-      int finished = 0, capsized = 0;
-      for (std::size_t k = g.first; k < g.second; ++k) {
-        finished += out.rows[k].done();
-        capsized += out.rows[k].done() && out.rows[k].result.value("capsized", false);
-      }
+      const auto [finished, capsized] = finishedAndCapsized(out.rows, g);
       char head[160];
       std::snprintf(head, sizeof head, "%s,%.6g,%.6g,%zu,%d,%d", cargoText(r0.cargo).c_str(), r0.omega, r0.amplitude,
                     g.second - g.first, finished, capsized);
