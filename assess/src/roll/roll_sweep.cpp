@@ -32,12 +32,18 @@ namespace {
 
 std::string cargoText(CargoMode c) { return c == CargoMode::Granular ? "granular" : "frozen"; }
 
+/// A grid value as a case's folder names it: 5 significant digits.
+std::string nameNum(double x) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.5g", x);
+  return b;
+}
+
 /// The case's folder: "granular_A0.01_w4.4" for the case itself (fill 0), with "_seed<S>" for
 /// the other fills of an ensemble.
 std::string caseName(CargoMode c, double a, double w, int fill, std::uint64_t seed) {
-  char b[128];
-  std::snprintf(b, sizeof b, "%s_A%.5g_w%.5g", cargoText(c).c_str(), a, w);
-  return fill == 0 ? std::string(b) : std::string(b) + "_seed" + std::to_string(seed);
+  const std::string b = cargoText(c) + "_A" + nameNum(a) + "_w" + nameNum(w);
+  return fill == 0 ? b : b + "_seed" + std::to_string(seed);
 }
 
 std::string num(double x) {
@@ -186,14 +192,17 @@ std::pair<int, int> finishedAndCapsized(const std::vector<SweepRow>& rows, std::
   return {finished, capsized};
 }
 
-/// The mean amplitude and the absolute peak against w of one cargo at one amplitude, with a
-/// marker at each case (a pending case is a gap). With fills, the line is the mean over each
-/// case's finished fills and `fillsMean` / `fillsPeak` get a dot per fill (no line).
-void responseSeries(const std::vector<SweepRow>& rows, CargoMode c, double a, svg::Series& mean, svg::Series& peak,
-                    svg::Series* fillsMean = nullptr, svg::Series* fillsPeak = nullptr) {
-  peak.label = "";
+/// Adds to `p` the mean amplitude (solid) and the absolute peak (dashed) against w of one
+/// cargo at one amplitude, in `color`, labelled `label`, with a marker at each case (a pending
+/// case is a gap). With fills, the lines are the means over each case's finished fills, and
+/// every fill gets a dot of its own (no line).
+void addResponse(svg::LinePlot& p, const std::vector<SweepRow>& rows, CargoMode c, double a, const std::string& label,
+                 const std::string& color) {
+  svg::Series mean, peak, fillsMean, fillsPeak;
+  mean.label = label;
   peak.dashed = true;
-  mean.points = peak.points = true;
+  mean.points = peak.points = fillsMean.points = fillsPeak.points = true;
+  mean.color = peak.color = fillsMean.color = fillsPeak.color = color;
   for (const auto& g : ensembleGroups(rows)) {
     const SweepRow& r = rows[g.first];
     if (r.cargo != c || r.amplitude != a) continue;
@@ -201,19 +210,17 @@ void responseSeries(const std::vector<SweepRow>& rows, CargoMode c, double a, sv
     peak.x.push_back(r.omega);
     mean.y.push_back(groupStats(rows, g, kEnsembleQuantities[1]).mean);
     peak.y.push_back(groupStats(rows, g, kEnsembleQuantities[0]).mean);
-    if (!fillsMean || !fillsPeak || g.second - g.first < 2) continue;
+    if (g.second - g.first < 2) continue;
     for (std::size_t k = g.first; k < g.second; ++k) {
       // each dot alone: a NaN after it breaks the line
-      for (svg::Series* s : {fillsMean, fillsPeak}) s->x.insert(s->x.end(), {rows[k].omega, std::nan("")});
-      fillsMean->y.insert(fillsMean->y.end(), {field(rows[k].result, "mean_roll_amplitude_deg"), std::nan("")});
-      fillsPeak->y.insert(fillsPeak->y.end(), {field(rows[k].result, "max_abs_roll_deg"), std::nan("")});
+      for (svg::Series* f : {&fillsMean, &fillsPeak}) f->x.insert(f->x.end(), {rows[k].omega, std::nan("")});
+      fillsMean.y.insert(fillsMean.y.end(), {field(rows[k].result, "mean_roll_amplitude_deg"), std::nan("")});
+      fillsPeak.y.insert(fillsPeak.y.end(), {field(rows[k].result, "max_abs_roll_deg"), std::nan("")});
     }
   }
-  if (fillsMean && fillsPeak) {
-    fillsMean->points = fillsPeak->points = true;
-    fillsMean->color = fillsPeak->color = mean.color;
-    fillsMean->label = fillsPeak->label = "";
-  }
+  p.series.push_back(mean);
+  p.series.push_back(peak);
+  if (!fillsMean.x.empty()) p.series.insert(p.series.end(), {fillsMean, fillsPeak});
 }
 
 /// The JSON number x, or null for NaN.
@@ -329,9 +336,7 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
                                        {"--amplitude", &req.amplitudes}}) {
     std::map<std::string, double> seen;
     for (double x : *values) {
-      char b[48];
-      std::snprintf(b, sizeof b, "%.5g", x);
-      const auto [it, fresh] = seen.emplace(b, x);
+      const auto [it, fresh] = seen.emplace(nameNum(x), x);
       if (fresh) continue;
       core::Diagnostics d;
       d.error(option, "expected values distinct to 5 significant digits (they name each case's folder), got " +
@@ -586,17 +591,9 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
     svg::LinePlot p = plot("Roll response, " + cargoText(c) + " cargo" + key, kOmegaAxis, "roll (deg)");
     int ci = 0;
     for (double a : req.amplitudes) {
-      svg::Series mean, peak;
       char lab[64];
       std::snprintf(lab, sizeof lab, "A = %.4g m", a);
-      mean.label = lab;
-      peak.label = "";
-      mean.color = peak.color = kColours[ci++ % 8];
-      svg::Series fm, fp;
-      responseSeries(out.rows, c, a, mean, peak, &fm, &fp);
-      p.series.push_back(mean);
-      p.series.push_back(peak);
-      if (!fm.x.empty()) p.series.insert(p.series.end(), {fm, fp});
+      addResponse(p, out.rows, c, a, lab, kColours[ci++ % 8]);
     }
     core::writeFileAtomic((dir / ("response_" + cargoText(c) + ".svg")).string(), p.render());
   }
@@ -606,16 +603,7 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
     std::snprintf(t, sizeof t, "Roll response, A = %.4g m", a);
     svg::LinePlot p = plot(t + key, kOmegaAxis, "roll (deg)");
     int ci = 0;
-    for (CargoMode c : req.cargoes) {
-      svg::Series mean, peak;
-      mean.label = cargoText(c) + " cargo";
-      mean.color = peak.color = kColours[ci++ % 8];
-      svg::Series fm, fp;
-      responseSeries(out.rows, c, a, mean, peak, &fm, &fp);
-      p.series.push_back(mean);
-      p.series.push_back(peak);
-      if (!fm.x.empty()) p.series.insert(p.series.end(), {fm, fp});
-    }
+    for (CargoMode c : req.cargoes) addResponse(p, out.rows, c, a, cargoText(c) + " cargo", kColours[ci++ % 8]);
     std::snprintf(t, sizeof t, "response_A%.5g.svg", a);
     core::writeFileAtomic((dir / t).string(), p.render());
   }
