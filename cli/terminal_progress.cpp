@@ -22,6 +22,7 @@ void TerminalProgress::progress(double fraction, std::string_view stage) {
   m_stage.assign(stage);
   m_pending = true;
   const auto now = Clock::now();
+  m_left = m_timeLeft.update(m_fraction, std::chrono::duration<double>(now - m_start).count());
   if (m_tty) {
     if (now - m_lastShown >= kTtyInterval) render();
   } else if (m_stage != m_shownStage || now - m_lastShown >= kLogInterval) {
@@ -32,9 +33,10 @@ void TerminalProgress::progress(double fraction, std::string_view stage) {
 void TerminalProgress::render() {
   const auto now = Clock::now();
   const double elapsed = std::chrono::duration<double>(now - m_start).count();
-  char buf[256];
-  const int n = std::snprintf(buf, sizeof buf, "bulkshift: %s %5.1f%% (%.0f s)", m_stage.empty() ? "run" : m_stage.c_str(),
-                              100.0 * m_fraction, elapsed);
+  char buf[320];
+  const std::string left = m_left && m_fraction < 1.0 ? ", " + assess::timeLeftText(*m_left) : std::string();
+  const int n = std::snprintf(buf, sizeof buf, "bulkshift: %s %5.1f%% (%.0f s%s)", m_stage.empty() ? "run" : m_stage.c_str(),
+                              100.0 * m_fraction, elapsed, left.c_str());
   const std::size_t len = n > 0 ? std::min<std::size_t>(static_cast<std::size_t>(n), sizeof buf - 1) : 0;
   if (m_tty) {
     // Pad with spaces so that a shorter line wipes out the end of the previous one.

@@ -2,7 +2,9 @@
 /// \file terminal_progress.hpp
 /// The CLI's progress sink: on a terminal, one line on stderr updated in place with \r at
 /// most 5 times a second and ended with a newline by finish(); when stderr is not a
-/// terminal (a log file, a pipe), a plain line when the stage changes and every 10 s.
+/// terminal (a log file, a pipe), a plain line when the stage changes and every 10 s. The
+/// line ends with the seconds since the start and, once it can be told, the time left
+/// (assess::TimeLeft): "bulkshift: roll 42.0% (310 s, about 7 min left)".
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -35,6 +37,8 @@ class TerminalProgress final : public assess::ProgressSink {
   double m_fraction = 0.0;
   std::string m_stage, m_shownStage;
   bool m_pending = false;    ///< an update not yet shown
+  assess::TimeLeft m_timeLeft;
+  std::optional<double> m_left;  ///< s, the last estimate
   Clock::time_point m_start, m_lastShown;
 };
 

@@ -31,6 +31,9 @@ assess::CancelToken RunPanel::begin(const QString& status) {
   m_running = true;
   m_cancel->setEnabled(true);
   m_progress->setValue(0);
+  m_progress->setFormat(QStringLiteral("%p%"));
+  m_timeLeft.reset();
+  m_clock.start();
   m_stage->setText(QObject::tr("starting"));
   if (m_warnings) m_warnings->clearWarnings();
   setStatus(status);
@@ -43,8 +46,17 @@ void RunPanel::cancel() {
   m_stage->setText(QObject::tr("cancelling"));
 }
 
+void RunPanel::showProgress(int value) {
+  m_progress->setValue(value);
+  if (!m_running) return;
+  const auto left = m_timeLeft.update(value / 1000.0, static_cast<double>(m_clock.elapsed()) / 1000.0);
+  m_progress->setFormat(left && value < 1000 ? QStringLiteral("%p% - ") + QString::fromStdString(assess::timeLeftText(*left))
+                                             : QStringLiteral("%p%"));
+}
+
 void RunPanel::end(const QString& stage) {
   m_running = false;
+  m_progress->setFormat(QStringLiteral("%p%"));
   m_cancel->setEnabled(false);
   m_stage->setText(stage);
 }

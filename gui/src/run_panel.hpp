@@ -9,6 +9,7 @@
 // The page creates the widgets where its own ones would be (create(): the keyboard's tab order
 // is the order of creation), places them in its layout and keeps its QFutureWatcher; follow()
 // binds the watcher's progress to the bar and the stage.
+#include <QElapsedTimer>
 #include <QFutureWatcher>
 #include <QLabel>
 #include <QObject>
@@ -60,10 +61,11 @@ class RunPanel {
   /// ", 2 warnings." (WarningBox::statusSuffix and the full stop), or "." without a box.
   QString statusEnd() const;
 
-  /// The watcher's progress value to the bar and, with `stageText`, its text to the stage.
+  /// The watcher's progress value to the bar (with the time left, assess::TimeLeft, once it
+  /// can be told: "42% - about 7 min left") and, with `stageText`, its text to the stage.
   template <class T>
   void follow(QFutureWatcher<T>& watcher, bool stageText = true) {
-    QObject::connect(&watcher, &QFutureWatcher<T>::progressValueChanged, m_progress, &QProgressBar::setValue);
+    QObject::connect(&watcher, &QFutureWatcher<T>::progressValueChanged, m_progress, [this](int v) { showProgress(v); });
     if (stageText) QObject::connect(&watcher, &QFutureWatcher<T>::progressTextChanged, m_stage, &QLabel::setText);
   }
   /// The last result the job reported (a default one if none).
@@ -81,12 +83,15 @@ class RunPanel {
 
  private:
   void end(const QString& stage);
+  void showProgress(int value);  ///< 0..1000
   QPushButton* m_cancel = nullptr;
   QProgressBar* m_progress = nullptr;
   QLabel *m_stage = nullptr, *m_status = nullptr;
   WarningBox* m_warnings = nullptr;
   assess::CancelToken m_token;
   bool m_running = false;
+  assess::TimeLeft m_timeLeft;
+  QElapsedTimer m_clock;  ///< since begin()
 };
 
 }  // namespace bulkshift::gui

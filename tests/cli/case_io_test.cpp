@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -656,6 +658,56 @@ TEST(SweepProgress, ARunningCaseMovesTheOverallFraction) {
   EXPECT_GE(during, 3) << rec.calls.size() << " progress calls";
   ASSERT_FALSE(rec.calls.empty());
   EXPECT_DOUBLE_EQ(rec.calls.back().first, 1.0);
+}
+
+// The time left of a progress display (assess::TimeLeft, which both front ends show). The
+// samples here are exact linear ramps, so the estimate is exact up to rounding: 1e-9 s.
+TEST(TimeLeft, LinearProgressGivesTheExactTimeLeftOnceTenSecondsAreIn) {
+  bulkshift::assess::TimeLeft tl;
+  for (double t = 0.0; t < 9.99; t += 0.5) EXPECT_FALSE(tl.update(t / 100.0, t).has_value()) << t;
+  std::optional<double> left;
+  for (double t = 10.0; t <= 40.0 + 1e-9; t += 0.5) left = tl.update(t / 100.0, t);
+  ASSERT_TRUE(left.has_value());
+  EXPECT_NEAR(*left, 60.0, 1e-9);
+}
+
+// A jump at the start (a resumed sweep reads its finished cases back at once) must not count
+// as work done: the rate is taken over the later half of the stage. Here half the work is read
+// back in the first 0.25 s and the rest goes at 0.004 a second; at t = 50 (0.7 done) 75 s are left. An
+// estimate from the start would say (1 - 0.7) x 50 / 0.7 = 21 s.
+TEST(TimeLeft, AJumpAtTheStartFadesOutOfTheRate) {
+  bulkshift::assess::TimeLeft tl;
+  (void)tl.update(0.0, 0.0);
+  std::optional<double> left;
+  for (int k = 1; k <= 200; ++k) left = tl.update(0.5 + 0.004 * (0.25 * k), 0.25 * k);
+  ASSERT_TRUE(left.has_value());
+  EXPECT_NEAR(*left, 75.0, 1e-9);
+}
+
+// A fraction that goes down begins a new stage (a roll's fill, then its roll): the old stage's
+// rate is forgotten and the new one is timed from its own start.
+TEST(TimeLeft, AFractionThatGoesDownBeginsANewStage) {
+  bulkshift::assess::TimeLeft tl;
+  for (double t = 0.0; t <= 30.0; t += 0.5) (void)tl.update(t / 30.0 * 0.9, t);  // fast: 0.03 a second
+  EXPECT_FALSE(tl.update(0.0, 30.5).has_value());
+  for (double t = 31.0; t < 40.4; t += 0.5) EXPECT_FALSE(tl.update(0.01 * (t - 30.5), t).has_value()) << t;
+  std::optional<double> left;
+  for (double t = 40.5; t <= 50.5 + 1e-9; t += 0.5) left = tl.update(0.01 * (t - 30.5), t);
+  ASSERT_TRUE(left.has_value());
+  EXPECT_NEAR(*left, 80.0, 1e-9);  // 0.2 done at 0.01 a second
+  // No gain over the window: nothing to tell.
+  bulkshift::assess::TimeLeft still;
+  for (double t = 0.0; t <= 30.0; t += 0.5) EXPECT_FALSE(still.update(0.25, t).has_value()) << t;
+  EXPECT_FALSE(still.update(std::nan(""), 31.0).has_value());
+}
+
+TEST(TimeLeft, Text) {
+  using bulkshift::assess::timeLeftText;
+  EXPECT_EQ(timeLeftText(40.2), "about 40 s left");
+  EXPECT_EQ(timeLeftText(-3.0), "about 0 s left");
+  EXPECT_EQ(timeLeftText(720.0), "about 12 min left");
+  EXPECT_EQ(timeLeftText(12960.0), "about 3.6 h left");
+  EXPECT_EQ(timeLeftText(50000.0), "about 14 h left");
 }
 
 // The sweep grid LO:HI:STEP gives the decimal values it stands for, the same doubles as the

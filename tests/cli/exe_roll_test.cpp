@@ -466,6 +466,10 @@ TEST(ExeSweep, FillsMakeAnEnsembleWhoseFirstFillIsTheCaseItself) {
   };
   const Outcome plain = with({"--out", "sw"});
   ASSERT_EQ(plain.code, 0) << plain.err;
+  // The progress counts the granular case's cost only (a frozen roll is well under 1e-3 of
+  // it): the frozen case's finish leaves the sweep at 0 %, not at half way.
+  EXPECT_NE(plain.err.find("bulkshift: frozen_A0.01_w4   0.0% ("), std::string::npos) << plain.err;
+  EXPECT_NE(plain.err.find("bulkshift: granular_A0.01_w4 100.0% ("), std::string::npos) << plain.err;
   EXPECT_FALSE(fs::exists(s.dir() / "sw/ensemble.csv"));
   const std::string plainGranular = slurp(s.dir() / "sw/cases/granular_A0.01_w4/roll.csv");
   const Outcome ens = with({"--seeds", "3", "--jobs", "2", "--out", "sw"});

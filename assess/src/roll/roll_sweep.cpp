@@ -52,13 +52,21 @@ std::string num(double x) {
   return b;
 }
 
-/// One thread-safe view of the caller's sink. The overall fraction is (finished cases + the
-/// fractions of the running cases' rolls) / all, so that a sweep of long cases moves while
-/// they run; the stage text changes only when a case finishes (a log gets a line then and
-/// every few seconds, not one per report).
+/// One thread-safe view of the caller's sink. The overall fraction is the weighted sum of the
+/// finished cases and of the running cases' fractions of their roll, over all the weights, so
+/// that a sweep of long cases moves while they run and its time left can be told
+/// (TimeLeft). A case's weight is its cost: its roll's duration when its cargo is granular,
+/// and nothing when it is frozen (a frozen roll takes well under 1e-3 of a granular one's
+/// time), unless no case of the sweep is granular (then the frozen ones weigh their duration).
+/// A running case's fraction never goes back: a trial step that stops is followed by the run
+/// at the case's step, counted from where the trial got to. The stage text changes only when
+/// a case finishes (a log gets a line then and every few seconds, not one per report).
 class SharedProgress {
  public:
-  SharedProgress(ProgressSink& out, std::size_t total) : out_(out), total_(total), running_(total, 0.0) {}
+  SharedProgress(ProgressSink& out, std::vector<double> weights)
+      : out_(out), weights_(std::move(weights)), running_(weights_.size(), 0.0) {
+    for (double w : weights_) total_ += w;
+  }
   void warning(std::string_view w) {
     std::lock_guard<std::mutex> l(m_);
     out_.warning(w);
@@ -66,25 +74,38 @@ class SharedProgress {
   /// Case i (of this rank's) reports: its roll's fraction counts, its fill does not.
   void caseProgress(std::size_t i, double f, std::string_view stage) {
     std::lock_guard<std::mutex> l(m_);
-    running_[i] = stage.substr(0, 4) == "roll" && std::isfinite(f) ? std::clamp(f, 0.0, 1.0) : 0.0;
-    double sum = static_cast<double>(done_);
-    for (double r : running_) sum += r;
-    out_.progress(sum / static_cast<double>(total_), stageText());
+    if (stage.substr(0, 4) == "roll" && std::isfinite(f)) running_[i] = std::max(running_[i], std::clamp(f, 0.0, 1.0));
+    out_.progress(fraction(), stageText());
   }
   void finished(std::size_t i, const std::string& name) {
     std::lock_guard<std::mutex> l(m_);
     running_[i] = 0.0;
     ++done_;
+    doneWeight_ += weights_[i];
     last_ = name;
-    out_.progress(static_cast<double>(done_) / static_cast<double>(total_), name);
+    out_.progress(done_ == weights_.size() ? 1.0 : fraction(), name);
   }
  private:
+  /// Never below the last one reported (the sums' rounding may differ by a bit as a case
+  /// moves from running to finished).
+  double fraction() {
+    double f = static_cast<double>(done_) / static_cast<double>(std::max<std::size_t>(1, weights_.size()));
+    if (total_ > 0.0) {
+      double sum = doneWeight_;
+      for (std::size_t k = 0; k < running_.size(); ++k) sum += weights_[k] * running_[k];
+      f = sum / total_;
+    }
+    reported_ = std::clamp(f, reported_, 1.0);
+    return reported_;
+  }
   std::string stageText() const {
-    return "sweep: " + std::to_string(done_) + " of " + std::to_string(total_) + " cases done" +
+    return "sweep: " + std::to_string(done_) + " of " + std::to_string(weights_.size()) + " cases done" +
            (last_.empty() ? std::string() : " (last: " + last_ + ")");
   }
   ProgressSink& out_;
-  std::size_t total_, done_ = 0;
+  std::vector<double> weights_;
+  double total_ = 0.0, doneWeight_ = 0.0, reported_ = 0.0;
+  std::size_t done_ = 0;
   std::vector<double> running_;
   std::string last_;
   std::mutex m_;
@@ -435,7 +456,11 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
           out.rows.push_back(std::move(r));
         }
 
-  SharedProgress shared(progress, mine.size());
+  std::vector<double> weights;
+  const bool anyGranular = std::any_of(mine.begin(), mine.end(), [&](std::size_t k) { return out.rows[k].cargo == CargoMode::Granular; });
+  for (std::size_t k : mine)
+    weights.push_back(out.rows[k].cargo == CargoMode::Granular || !anyGranular ? requests[k].run.duration : 0.0);
+  SharedProgress shared(progress, std::move(weights));
   std::atomic<std::size_t> next{0};
   std::mutex errM;
   std::exception_ptr error;
