@@ -137,26 +137,14 @@ int runSweep(const po::variables_map& vm) {
                 j.value("capsized", false) ? ("at " + std::to_string(d("capsize_time_s")) + " s").c_str() : "no");
   }
   if (fills) {
-    // Over each case's finished fills: mean +/- the 95 % half-width of the mean (Student's t).
-    const nlohmann::json t = r.toJson();
-    std::printf("ensembles over %d fills (mean +/- 95 %% half-width of the mean)\n", req.fills);
-    std::printf("%-9s %8s %9s %5s %16s %16s %16s %s\n", "cargo", "w", "A", "n", "peak", "mean amp", "bias", "capsized");
-    for (const auto& e : t["ensembles"]) {
-      auto pm = [&](const char* k) {
-        const auto& q = e[k];
-        char b[48];
-        if (!q["mean"].is_number()) return std::string("-");
-        if (q["ci95_half_width"].is_number())
-          std::snprintf(b, sizeof b, "%.2f +/- %.2f", q["mean"].get<double>(), q["ci95_half_width"].get<double>());
-        else
-          std::snprintf(b, sizeof b, "%.2f", q["mean"].get<double>());
-        return std::string(b);
-      };
-      std::printf("%-9s %8.4g %9.4g %5d %16s %16s %16s %d\n", e["cargo"].get<std::string>().c_str(),
-                  e["omega_rad_per_s"].get<double>(), e["amplitude_m"].get<double>(), e["finished"].get<int>(),
-                  pm("max_abs_roll_deg").c_str(), pm("mean_roll_amplitude_deg").c_str(), pm("roll_bias_deg").c_str(),
-                  e["capsized"].get<int>());
-    }
+    // Over each case's finished fills: mean +/- the 95 % half-width of the mean (Student's t),
+    // and the worst fill's peak (assess::ensembleTable, as the GUI shows it).
+    std::printf("ensembles over %d fills (mean +/- 95 %% half-width of the mean; worst: the largest peak of a fill)\n", req.fills);
+    std::printf("%-9s %8s %9s %5s %16s %7s %16s %16s %16s %s\n", "cargo", "w", "A", "n", "peak", "worst", "mean amp", "bias",
+                "shift x (mm)", "capsized");
+    for (const auto& e : assess::ensembleTable(r.toJson()))
+      std::printf("%-9s %8.4g %9.4g %5d %16s %7s %16s %16s %16s %d\n", e.cargo.c_str(), e.omega, e.amplitude, e.finished,
+                  e.peak.c_str(), e.worstPeak.c_str(), e.meanAmplitude.c_str(), e.bias.c_str(), e.shiftX.c_str(), e.capsized);
   }
   std::printf("table     %s\n", (std::filesystem::path(args.outDir) / "sweep.csv").string().c_str());
   if (fills) std::printf("ensembles %s\n", (std::filesystem::path(args.outDir) / "ensemble.csv").string().c_str());

@@ -113,8 +113,20 @@ SweepPage::SweepPage(Project& project, QWidget* parent) : QWidget(parent), m_pro
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   m_table->verticalHeader()->setVisible(false);
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  m_ensembles = new QTableWidget(0, 10, split);
+  m_ensembles->setObjectName(QStringLiteral("sweepEnsembles"));
+  m_ensembles->setHorizontalHeaderLabels({tr("cargo"), tr("w (rad/s)"), tr("A (m)"), tr("fills done"), tr("peak (deg)"),
+                                          tr("worst peak (deg)"), tr("mean amplitude (deg)"), tr("bias (deg)"),
+                                          tr("shift x (mm)"), tr("capsized")});
+  m_ensembles->setToolTip(tr("Over each case's finished fills: mean +/- the 95 % half-width of the mean (Student's t); the "
+                             "worst peak is the largest of a fill (ensemble.csv has the standard deviations and the range)"));
+  m_ensembles->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  m_ensembles->verticalHeader()->setVisible(false);
+  m_ensembles->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  m_ensembles->setVisible(false);
   split->setStretchFactor(0, 3);
   split->setStretchFactor(1, 1);
+  split->setStretchFactor(2, 1);
   outer->addWidget(split, 1);
   connect(m_run, &QPushButton::clicked, this, [this] {
     QString e;
@@ -264,6 +276,18 @@ void SweepPage::showSweep(const nlohmann::json& sweep, const QString& dir) {
   load(m_criticalPlot, QStringLiteral("critical_amplitude.svg"),
        tr("A_crit(w): tick \"critical amplitude\" to search the capsize amplitude at every frequency."));
   m_table->setRowCount(0);
+  m_ensembles->setRowCount(0);
+  const auto ensembles = assess::ensembleTable(sweep);
+  for (const auto& e : ensembles) {
+    const int row = m_ensembles->rowCount();
+    m_ensembles->insertRow(row);
+    const QStringList cells{QString::fromStdString(e.cargo), QString::number(e.omega, 'g', 5), QString::number(e.amplitude, 'g', 5),
+                            QStringLiteral("%1 of %2").arg(e.finished).arg(e.fills), QString::fromStdString(e.peak),
+                            QString::fromStdString(e.worstPeak), QString::fromStdString(e.meanAmplitude),
+                            QString::fromStdString(e.bias), QString::fromStdString(e.shiftX), QString::number(e.capsized)};
+    for (int k = 0; k < cells.size(); ++k) m_ensembles->setItem(row, k, new QTableWidgetItem(cells[k]));
+  }
+  m_ensembles->setVisible(!ensembles.empty());
   if (!sweep.is_object() || !sweep.contains("cases")) return;
   for (const auto& c : sweep["cases"]) {
     const int row = m_table->rowCount();

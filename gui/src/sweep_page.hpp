@@ -45,6 +45,9 @@ class SweepPage final : public QWidget {
   /// ("path: message"; the ProgressSink's and those in the cases' results, each once, in order).
   QStringList warningsShown() const;
   int rowCount() const;
+  /// The ensemble table (shown only for a sweep with fills per case): one row per case over its
+  /// fills, the cells of assess::ensembleTable.
+  const QTableWidget* ensembleTable() const { return m_ensembles; }
   bool hasResponsePlot() const;
   bool hasCriticalPlot() const;
 
@@ -71,6 +74,7 @@ class SweepPage final : public QWidget {
   QPushButton *m_run = nullptr, *m_tabulate = nullptr;
   SvgView *m_response = nullptr, *m_responseGranular = nullptr, *m_criticalPlot = nullptr;
   QTableWidget* m_table = nullptr;
+  QTableWidget* m_ensembles = nullptr;
   QFutureWatcher<SweepOutcome> m_watcher;
   QString m_runDir;
   bool m_tabulating = false;  ///< the job running (or last run) is a --tabulate one

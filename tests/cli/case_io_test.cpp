@@ -710,6 +710,43 @@ TEST(TimeLeft, Text) {
   EXPECT_EQ(timeLeftText(50000.0), "about 14 h left");
 }
 
+// The ensemble table both front ends show, from a sweep.json's "ensembles": mean +/- the 95 %
+// half-width to 2 decimals, the mean alone for one fill, "-" for none; the shift in mm; the
+// worst peak is the largest fill's. Exact text (the inputs are chosen away from rounding ties).
+TEST(EnsembleTable, CellsFromTheSweepJson) {
+  const json sweep = json::parse(R"({"cases": [], "ensembles": [
+    {"cargo": "frozen", "omega_rad_per_s": 4.3, "amplitude_m": 0.01, "fills": 1, "finished": 1, "capsized": 0,
+     "max_abs_roll_deg": {"mean": 30.9201, "ci95_half_width": null, "max": 30.9201},
+     "mean_roll_amplitude_deg": {"mean": 25.571, "ci95_half_width": null},
+     "roll_bias_deg": {"mean": 0.0004, "ci95_half_width": null},
+     "cargo_com_shift_x_m": {"mean": null, "ci95_half_width": null, "max": null}},
+    {"cargo": "granular", "omega_rad_per_s": 4.3, "amplitude_m": 0.01, "fills": 5, "finished": 3, "capsized": 1,
+     "max_abs_roll_deg": {"mean": 23.6541, "ci95_half_width": 1.5233, "max": 25.4139},
+     "mean_roll_amplitude_deg": {"mean": 20.4321, "ci95_half_width": 1.1679},
+     "roll_bias_deg": {"mean": -0.8341, "ci95_half_width": 2.3362},
+     "cargo_com_shift_x_m": {"mean": -0.00123, "ci95_half_width": 0.00341}}]})");
+  const auto rows = bulkshift::assess::ensembleTable(sweep);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].cargo, "frozen");
+  EXPECT_EQ(rows[0].peak, "30.92");
+  EXPECT_EQ(rows[0].worstPeak, "30.92");
+  EXPECT_EQ(rows[0].meanAmplitude, "25.57");
+  EXPECT_EQ(rows[0].bias, "0.00");
+  EXPECT_EQ(rows[0].shiftX, "-");
+  EXPECT_EQ(rows[1].cargo, "granular");
+  EXPECT_EQ(rows[1].omega, 4.3);
+  EXPECT_EQ(rows[1].amplitude, 0.01);
+  EXPECT_EQ(rows[1].fills, 5);
+  EXPECT_EQ(rows[1].finished, 3);
+  EXPECT_EQ(rows[1].capsized, 1);
+  EXPECT_EQ(rows[1].peak, "23.65 +/- 1.52");
+  EXPECT_EQ(rows[1].worstPeak, "25.41");
+  EXPECT_EQ(rows[1].meanAmplitude, "20.43 +/- 1.17");
+  EXPECT_EQ(rows[1].bias, "-0.83 +/- 2.34");
+  EXPECT_EQ(rows[1].shiftX, "-1.23 +/- 3.41");
+  EXPECT_TRUE(bulkshift::assess::ensembleTable(json::parse(R"({"cases": []})")).empty());
+}
+
 // The sweep grid LO:HI:STEP gives the decimal values it stands for, the same doubles as the
 // list form: 2.3 + 2 x 0.2 in floating point is 2.6999999999999997, which is not the 2.7 of
 // "--omega 2.7", so a grid sweep would name and fingerprint a different case and run it

@@ -497,6 +497,12 @@ TEST(ExeSweep, FillsMakeAnEnsembleWhoseFirstFillIsTheCaseItself) {
   EXPECT_EQ(fz["max_abs_roll_deg"]["mean"], j["cases"][0]["max_abs_roll_deg"]);
   const auto& g = j["ensembles"][1];
   EXPECT_EQ(g["cargo"], "granular");
+  {  // stdout's ensemble row: mean +/- half-width of the peak, then the worst fill's peak
+    char peak[96];
+    std::snprintf(peak, sizeof peak, "%.2f +/- %.2f %7.2f", g["max_abs_roll_deg"]["mean"].get<double>(),
+                  g["max_abs_roll_deg"]["ci95_half_width"].get<double>(), g["max_abs_roll_deg"]["max"].get<double>());
+    EXPECT_NE(ens.out.find(peak), std::string::npos) << peak << "\n" << ens.out;
+  }
   EXPECT_EQ(g["fills"], 3);
   EXPECT_EQ(g["finished"], 3);
   EXPECT_EQ(g["folders"][2], "cases/granular_A0.01_w4_seed4");

@@ -285,6 +285,47 @@ class MainWindowTest final : public QObject {
     QVERIFY(QFile::exists(dir.filePath(QStringLiteral("sweep/sweep.csv"))));
   }
 
+  // A sweep with fills per case shows its ensemble table (the cells of assess::ensembleTable,
+  // as `bulkshift sweep --seeds N` prints them), read back with the project; a sweep without
+  // fills hides it.
+  void sweepShowsTheEnsemblesOfASweepWithFills() {
+    QString error;
+    QVERIFY2(w->openFile(example("paper-barge/roll.json"), &error), qPrintable(error));
+    QTemporaryDir dir;
+    const nlohmann::json ensemble = {{"cargo", "granular"},
+                                     {"omega_rad_per_s", 4.3},
+                                     {"amplitude_m", 0.01},
+                                     {"fills", 5},
+                                     {"finished", 4},
+                                     {"capsized", 0},
+                                     {"max_abs_roll_deg", {{"mean", 23.654}, {"ci95_half_width", 1.523}, {"max", 25.414}}},
+                                     {"mean_roll_amplitude_deg", {{"mean", 20.43}, {"ci95_half_width", 1.17}}},
+                                     {"roll_bias_deg", {{"mean", -0.834}, {"ci95_half_width", 2.336}}},
+                                     {"cargo_com_shift_x_m", {{"mean", -0.0012}, {"ci95_half_width", 0.0034}}}};
+    const QString path = dir.filePath(QStringLiteral("fills.bsproj.json"));
+    w->project().setResult("sweep", {{"out_dir", dir.path().toStdString()},
+                                     {"table", {{"cases", nlohmann::json::array()}, {"ensembles", {ensemble}}}}});
+    QVERIFY2(w->saveTo(path, &error), qPrintable(error));
+    QVERIFY2(w->openFile(path, &error), qPrintable(error));
+    const QTableWidget* e = w->sweepPage()->ensembleTable();
+    QVERIFY(e->isVisibleTo(w->sweepPage()));
+    QCOMPARE(e->rowCount(), 1);
+    QCOMPARE(e->item(0, 0)->text(), QStringLiteral("granular"));
+    QCOMPARE(e->item(0, 1)->text(), QStringLiteral("4.3"));
+    QCOMPARE(e->item(0, 3)->text(), QStringLiteral("4 of 5"));
+    QCOMPARE(e->item(0, 4)->text(), QStringLiteral("23.65 +/- 1.52"));
+    QCOMPARE(e->item(0, 5)->text(), QStringLiteral("25.41"));
+    QCOMPARE(e->item(0, 6)->text(), QStringLiteral("20.43 +/- 1.17"));
+    QCOMPARE(e->item(0, 7)->text(), QStringLiteral("-0.83 +/- 2.34"));
+    QCOMPARE(e->item(0, 8)->text(), QStringLiteral("-1.20 +/- 3.40"));
+    QCOMPARE(e->item(0, 9)->text(), QStringLiteral("0"));
+    w->project().setResult("sweep", {{"out_dir", dir.path().toStdString()}, {"table", {{"cases", nlohmann::json::array()}}}});
+    QVERIFY2(w->saveTo(path, &error), qPrintable(error));
+    QVERIFY2(w->openFile(path, &error), qPrintable(error));
+    QCOMPARE(w->sweepPage()->ensembleTable()->rowCount(), 0);
+    QVERIFY(!w->sweepPage()->ensembleTable()->isVisibleTo(w->sweepPage()));
+  }
+
   // "Table so far" (bulkshift sweep --tabulate): the finished cases of a larger grid and the
   // others pending, no case run, nothing kept as the project's sweep result.
   void sweepTableSoFarShowsFinishedAndPendingCases() {

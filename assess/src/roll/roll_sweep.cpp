@@ -313,6 +313,53 @@ nlohmann::json SweepResult::toJson() const {
 
 namespace {
 
+/// "mean +/- half-width" of an ensemble quantity (sweep.json), times `scale`; "-" without a mean.
+std::string meanCell(const nlohmann::json& q, double scale) {
+  if (!q.is_object() || !q.contains("mean") || !q["mean"].is_number()) return "-";
+  char b[64];
+  if (q.contains("ci95_half_width") && q["ci95_half_width"].is_number())
+    std::snprintf(b, sizeof b, "%.2f +/- %.2f", scale * q["mean"].get<double>(), scale * q["ci95_half_width"].get<double>());
+  else
+    std::snprintf(b, sizeof b, "%.2f", scale * q["mean"].get<double>());
+  return b;
+}
+
+}  // namespace
+
+std::vector<EnsembleRow> ensembleTable(const nlohmann::json& sweep) {
+  std::vector<EnsembleRow> out;
+  if (!sweep.is_object() || !sweep.contains("ensembles") || !sweep["ensembles"].is_array()) return out;
+  auto count = [](const nlohmann::json& e, const char* k) { return e.contains(k) && e[k].is_number_integer() ? e[k].get<int>() : 0; };
+  for (const auto& e : sweep["ensembles"]) {
+    if (!e.is_object()) continue;
+    EnsembleRow r;
+    r.cargo = e.value("cargo", std::string());
+    r.omega = field(e, "omega_rad_per_s");
+    r.amplitude = field(e, "amplitude_m");
+    r.fills = count(e, "fills");
+    r.finished = count(e, "finished");
+    r.capsized = count(e, "capsized");
+    const nlohmann::json none;
+    auto q = [&](const char* k) -> const nlohmann::json& { return e.contains(k) ? e[k] : none; };
+    r.peak = meanCell(q("max_abs_roll_deg"), 1.0);
+    const nlohmann::json& p = q("max_abs_roll_deg");
+    if (p.is_object() && p.contains("max") && p["max"].is_number()) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.2f", p["max"].get<double>());
+      r.worstPeak = b;
+    } else {
+      r.worstPeak = "-";
+    }
+    r.meanAmplitude = meanCell(q("mean_roll_amplitude_deg"), 1.0);
+    r.bias = meanCell(q("roll_bias_deg"), 1.0);
+    r.shiftX = meanCell(q("cargo_com_shift_x_m"), 1000.0);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+namespace {
+
 /// A finished case's result.json, or null when it is missing or unreadable.
 nlohmann::json readResult(const fs::path& file) {
   std::error_code ec;

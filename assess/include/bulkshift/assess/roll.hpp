@@ -580,4 +580,18 @@ struct SweepResult {
 /// cases are kept on disk), core::RunError (a failed case; the others finished are kept).
 SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const CancelToken& cancel);
 
+/// One row of the ensemble table both front ends show (`bulkshift sweep --seeds N`'s stdout,
+/// the GUI's sweep page), read from SweepResult::toJson()["ensembles"]. The cells are text:
+/// "mean +/- the 95 % half-width of the mean" over the finished fills ("mean" alone with one,
+/// "-" with none), to 2 decimals; the worst peak is the largest peak of a fill.
+struct EnsembleRow {
+  std::string cargo;
+  double omega = 0.0, amplitude = 0.0;  ///< rad/s, m
+  int fills = 0, finished = 0, capsized = 0;
+  std::string peak, worstPeak, meanAmplitude, bias;  ///< deg
+  std::string shiftX;                                ///< mm, the cargo CoM's shift across the hold
+};
+/// The rows of `sweep` (a SweepResult::toJson()), in table order; none without "ensembles".
+std::vector<EnsembleRow> ensembleTable(const nlohmann::json& sweep);
+
 }  // namespace bulkshift::assess
