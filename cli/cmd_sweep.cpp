@@ -116,6 +116,7 @@ int runSweep(const po::variables_map& vm) {
   else
     std::printf("sweep: %zu cases (%d run, %d resumed)", r.rows.size(), r.ran, r.resumed);
   if (r.continued > 0) std::printf(", %d of those run continued from a checkpoint", r.continued);
+  if (r.poured > 0) std::printf(", %d packing%s poured", r.poured, r.poured == 1 ? "" : "s");
   if (group.size() > 1) std::printf(" on %d MPI ranks", group.size());
   std::printf(", %s\n", args.casePath.c_str());
   const bool fills = req.fills > 1;

@@ -871,6 +871,8 @@ WorkspacePtr makeWorkspace(const Model& model) {
   return ws;
 }
 
+WorkspacePtr copyWorkspace(const Workspace& ws) { return WorkspacePtr(new Workspace(ws)); }
+
 void invalidate(Workspace& ws) { ws.valid = false; }
 const WallLoads& wallLoads(const Workspace& ws) { return ws.loads; }
 const std::vector<std::uint16_t>& coordination(const Workspace& ws) { return ws.coordination; }

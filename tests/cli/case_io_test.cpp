@@ -747,6 +747,52 @@ TEST(EnsembleTable, CellsFromTheSweepJson) {
   EXPECT_TRUE(bulkshift::assess::ensembleTable(json::parse(R"({"cases": []})")).empty());
 }
 
+// The packings a sweep shares: kept only while another run expects them, dropped after the
+// last, bounded; the key leaves out what a sweep varies without touching the fill.
+TEST(PackingCache, KeepsAPackingOnlyForTheRunsThatWillAskForIt) {
+  using bulkshift::assess::PackingCache;
+  PackingCache c;
+  c.expect("a");
+  c.poured("a", {});  // the only run that wants it: not kept
+  EXPECT_EQ(c.size(), 0u);
+  c.release("a");
+  c.expect("b");
+  c.expect("b");
+  c.expect("b");
+  c.poured("b", {});
+  EXPECT_EQ(c.size(), 1u);
+  EXPECT_NE(c.find("b"), nullptr);
+  c.release("b");  // the pourer
+  c.release("b");  // the second
+  EXPECT_NE(c.find("b"), nullptr);
+  c.release("b");  // the last
+  EXPECT_EQ(c.find("b"), nullptr);
+  EXPECT_EQ(c.size(), 0u);
+  EXPECT_EQ(c.pours(), 2);
+  for (std::size_t k = 0; k < PackingCache::kMaxEntries + 3; ++k) {
+    const std::string key = "k" + std::to_string(k);
+    c.expect(key);
+    c.expect(key);
+    c.poured(key, {});
+  }
+  EXPECT_EQ(c.size(), PackingCache::kMaxEntries);
+  using bulkshift::assess::packingKey;
+  const json doc = json::parse(R"({"schema": "bulkshift.roll/1", "cargo": {"mode": "granular", "mass_kg": 3},
+    "fill": {"seed": 1}, "wave": {"omega_rad_per_s": 4.0}, "margins": {"critical_amplitude": {"enabled": true}},
+    "roll": {"duration_s": 50}})");
+  json other = doc;
+  other["wave"]["omega_rad_per_s"] = 4.4;
+  other["cargo"]["mode"] = "frozen";
+  other["cargo"]["frozen_model"] = "packing";
+  other.erase("margins");
+  EXPECT_EQ(packingKey(doc), packingKey(other));
+  for (const char* p : {"/fill/seed", "/cargo/mass_kg", "/roll/duration_s"}) {
+    json changed = doc;
+    changed[json::json_pointer(p)] = 2;
+    EXPECT_NE(packingKey(doc), packingKey(changed)) << p;
+  }
+}
+
 // The sweep grid LO:HI:STEP gives the decimal values it stands for, the same doubles as the
 // list form: 2.3 + 2 x 0.2 in floating point is 2.6999999999999997, which is not the 2.7 of
 // "--omega 2.7", so a grid sweep would name and fingerprint a different case and run it

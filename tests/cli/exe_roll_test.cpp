@@ -546,6 +546,38 @@ TEST(ExeSweep, FillsMakeAnEnsembleWhoseFirstFillIsTheCaseItself) {
   EXPECT_NE(none.err.find("--seeds: expected an integer from 1 to 1000, got 0"), std::string::npos) << none.err;
 }
 
+// A sweep pours each fill once (assess::PackingCache): the cases that share a fill take its
+// packing, and give the same bytes as a case that poured its own (the pour is deterministic).
+// One job, so the first case has poured before the second starts; with fills, one packing per
+// seed.
+TEST(ExeSweep, EachFillIsPouredOnceAndGivesTheSameBytes) {
+  Sandbox s;
+  s.write("vessel.json", kTinyVessel);
+  s.write("case.json", kTinyCase);
+  const Outcome both = s.run({"sweep", "case.json", "--omega", "4.0,4.4", "--amplitude", "0.01", "--cargo", "granular",
+                              "--jobs", "1", "--out", "both"});
+  ASSERT_EQ(both.code, 0) << both.err;
+  EXPECT_NE(both.out.find("2 cases (2 run, 0 resumed), 1 packing poured"), std::string::npos) << both.out;
+  const Outcome alone = s.run({"sweep", "case.json", "--omega", "4.4", "--amplitude", "0.01", "--cargo", "granular",
+                               "--out", "alone"});
+  ASSERT_EQ(alone.code, 0) << alone.err;
+  EXPECT_NE(alone.out.find("1 cases (1 run, 0 resumed), 1 packing poured"), std::string::npos) << alone.out;
+  const fs::path c = "cases/granular_A0.01_w4.4";
+  EXPECT_TRUE(slurp(s.dir() / "both" / c / "roll.csv") == slurp(s.dir() / "alone" / c / "roll.csv"));
+  auto result = [&](const char* dir) {
+    auto j = nlohmann::json::parse(slurp(s.dir() / dir / c / "result.json"));
+    j.erase("wall_seconds");
+    return j;
+  };
+  EXPECT_EQ(result("both"), result("alone"));
+  // Two fills at two frequencies: two packings for four cases.
+  const Outcome fills = s.run({"sweep", "case.json", "--omega", "4.0,4.4", "--amplitude", "0.01", "--cargo", "granular",
+                               "--seeds", "2", "--jobs", "1", "--out", "fills"});
+  ASSERT_EQ(fills.code, 0) << fills.err;
+  EXPECT_NE(fills.out.find("4 cases (4 run, 0 resumed), 2 packings poured"), std::string::npos) << fills.out;
+  EXPECT_TRUE(slurp(s.dir() / "fills" / c / "roll.csv") == slurp(s.dir() / "alone" / c / "roll.csv"));
+}
+
 TEST(ExeSweep, ParallelResumableAndIndependentOfJobs) {
   Sandbox s;
   const std::vector<std::string> base{"sweep", kExample, "--omega", "4.0:4.4:0.2", "--amplitude", "0.005,0.01",

@@ -462,19 +462,32 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
   if (resumed && resumed->hasPacking != needPour) corrupt("packing");
   if (needPour) {
     core::PackingSpec ps = req.packing;
-    if (resumed) {  // the packing the interrupted run settled (the pour is not repeated)
+    // A packing this run's sweep has poured already (RollRequest::packingCache), or none.
+    const std::string cacheKey = req.packingCache ? packingKey(req.document) : std::string();
+    const auto poured = req.packingCache && !resumed ? req.packingCache->find(cacheKey) : nullptr;
+    auto startFrom = [&](const core::WorldSpec& world, const core::State& packed, double scale, double motionSpeed) {
       core::Diagnostics w;
-      gran.model = core::compile(holdWorld(draft), &w);
+      gran.model = core::compile(world, &w);
       for (const auto& x : w.items) progress.warning(x.path.empty() ? x.message : x.path + ": " + x.message);
-      gran.state = resumed->packed;
+      gran.state = packed;
       gran.ws = core::makeWorkspace(*gran.model);
-      gran.scale = resumed->scale;
-      gran.motionSpeed = resumed->motionSpeed;
+      gran.scale = scale;
+      gran.motionSpeed = motionSpeed;
+    };
+    if (resumed) {  // the packing the interrupted run settled (the pour is not repeated)
+      startFrom(holdWorld(draft), resumed->packed, resumed->scale, resumed->motionSpeed);
     } else {
       core::WorldSpec fw = holdWorld(draft);
       if (req.fillImpactSpeed > 0.0) fw.solver.impactSpeed = req.fillImpactSpeed;
       if (req.fillContactTimeFraction > 0.0) fw.solver.contactTimeFraction = req.fillContactTimeFraction;
-      gran.fill(fw, ps, req.sliceScaling ? 0.0 : cargoMass, hold.length, progress, cancel);
+      if (poured) {  // as the pour left it: the state and its workspace (the lists, the predictions)
+        startFrom(fw, poured->state, poured->scale, poured->motionSpeed);
+        gran.ws = core::copyWorkspace(*poured->ws);
+      } else {
+        gran.fill(fw, ps, req.sliceScaling ? 0.0 : cargoMass, hold.length, progress, cancel);
+        if (req.packingCache)
+          req.packingCache->poured(cacheKey, {gran.state, core::copyWorkspace(*gran.ws), gran.scale, gran.motionSpeed});
+      }
       if (req.fillImpactSpeed > 0.0 || req.fillContactTimeFraction > 0.0) {
         // The roll takes the solver's step: the packing moves to the roll's model and starts
         // with its forces recomputed there, whatever the two steps (so that a run from the
@@ -488,6 +501,7 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
         gran.state.forcesValid = false;
       }
     }
+    if (req.packingCache) req.packingCache->release(cacheKey);
     if (!req.checkpointPath.empty()) {
       save.hasPacking = true;
       save.packed = gran.state;

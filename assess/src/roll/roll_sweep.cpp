@@ -503,6 +503,17 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
           out.rows.push_back(std::move(r));
         }
 
+  // The cases to run here that pour share their packings (PackingCache): a sweep over w and A
+  // pours each fill once.
+  const auto cache = std::make_shared<PackingCache>();
+  if (!req.tabulateOnly) {
+    for (std::size_t k : mine) {
+      RollRequest& q = requests[k];
+      if (out.rows[k].resumed || !(q.cargo == CargoMode::Granular || q.frozenModel == FrozenModel::Packing)) continue;
+      q.packingCache = cache;
+      cache->expect(packingKey(q.document));
+    }
+  }
   std::vector<double> weights;
   const bool anyGranular = std::any_of(mine.begin(), mine.end(), [&](std::size_t k) { return out.rows[k].cargo == CargoMode::Granular; });
   for (std::size_t k : mine)
@@ -561,11 +572,13 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
     const int status = group.maxOver(error ? 2 : cancelled ? 1 : 0);
     const int ranAll = group.sumOver(ranHere);
     const int continuedAll = group.sumOver(continuedHere);
+    const int pouredAll = group.sumOver(cache->pours());
     if (error) std::rethrow_exception(error);
     if (status == 2) throw core::RunError("sweep: a case failed on another rank (its message is on that rank's output)");
     if (status == 1) throw Cancelled{};
     out.ran = ranAll;
     out.continued = continuedAll;
+    out.poured = pouredAll;
   }
   if (rank != 0) {
     for (std::size_t k : mine) out.rows[k].result = readResult(dir / "cases" / out.rows[k].name / "result.json");

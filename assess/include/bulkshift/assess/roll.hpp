@@ -20,7 +20,9 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -470,7 +472,48 @@ struct RollRequest {
   /// (0: only when cancelled), so that a run killed outright (kill -9, a power cut) loses at
   /// most that much work. Not part of the case: a resume may use another interval.
   double checkpointInterval = 0.0;
+  /// Packings poured by the other runs of one sweep (null: none; not part of the case). A
+  /// granular (or frozen "packing") run whose fill inputs match one there starts from it
+  /// instead of pouring its own, with a copy of the state and of the workspace the pour left: the
+/// pour is deterministic, so the run is the same bit for bit.
+  std::shared_ptr<class PackingCache> packingCache;
 };
+
+/// The settled packings of one sweep's runs, shared by its worker threads, by their fill key
+/// (packingKey): the 22 granular cases of a Fig. 5 sweep pour one packing, not 22. The sweep
+/// says beforehand how many runs will ask for each key (expect); an entry is dropped after its
+/// last run has taken it (release), so that an ensemble of many fills at one frequency keeps
+/// none, and at most kMaxEntries are held (about 1 MB each for the seed's barge; a run that
+/// finds none pours its own). Two runs that start together both pour. Thread-safe.
+class PackingCache {
+ public:
+  static constexpr std::size_t kMaxEntries = 64;
+  struct Entry {
+    core::State state;      ///< as the pour left it
+    core::WorkspacePtr ws;  ///< the workspace it was settled with (a run takes a copy)
+    double scale = 1.0, motionSpeed = 0.0;
+  };
+  void expect(const std::string& key);
+  /// The packing of `key`, or null when none is held.
+  std::shared_ptr<const Entry> find(const std::string& key) const;
+  /// A run has poured the packing of `key`: counted, and kept while another run expects it.
+  void poured(const std::string& key, Entry entry);
+  /// A run that expected `key` has its packing (found, poured or read from its checkpoint).
+  void release(const std::string& key);
+  std::size_t size() const;   ///< entries held
+  int pours() const;          ///< packings poured by the runs so far
+ private:
+  mutable std::mutex m_mutex;
+  std::map<std::string, int> m_uses;  ///< runs still to take each key
+  std::map<std::string, std::shared_ptr<const Entry>> m_entries;
+  int m_pours = 0;
+};
+
+/// What a roll case's pour depends on: its case document without the parts a sweep varies
+/// that do not touch the fill (the wave, the margins, the cargo's mode and frozen model), as
+/// text. The referenced files (vessel, material) are not read: within one sweep they are the
+/// same for every case.
+std::string packingKey(const nlohmann::json& caseDocument);
 
 /// The front ends' default for RollRequest::checkpointInterval (and a sweep's cases), s of
 /// wall time: a granular run of the seed's barge takes 25 min, a Fig. 5 sweep hours.
@@ -572,6 +615,7 @@ struct SweepResult {
   int fills = 1;                            ///< SweepRequest::fills
   int ran = 0, resumed = 0;
   int continued = 0;                        ///< of the `ran`, those continued from a checkpoint
+  int poured = 0;                           ///< packings the `ran` poured (the others took one of them)
   int pending() const;                      ///< rows without a result (only with tabulateOnly)
   bool complete() const { return pending() == 0; }
   nlohmann::json toJson() const;

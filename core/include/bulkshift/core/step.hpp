@@ -62,6 +62,9 @@ struct WorkspaceDeleter { void operator()(Workspace*) const; };
 using WorkspacePtr = std::unique_ptr<Workspace, WorkspaceDeleter>;
 /// Scratch for one runner: the cell grid, the gather lists, the per-contact forces.
 WorkspacePtr makeWorkspace(const Model& model);
+/// A copy of `ws` (its lists, predictions and last results): a state with the copy of the
+/// workspace it was stepped with goes on exactly as the original would.
+WorkspacePtr copyWorkspace(const Workspace& ws);
 /// Forces a neighbour rebuild at the next step (after particles were added or moved).
 void invalidate(Workspace& ws);
 const WallLoads& wallLoads(const Workspace& ws);
