@@ -896,7 +896,7 @@ void readSolver(const Reporter& rep, const json* node, core::SolverSpec& s) {
   r.number("contact_time_fraction", s.contactTimeFraction, Range::gt(0));
   r.number("rayleigh_fraction", s.rayleighFraction, Range::gt(0));
   r.number("skin_m", s.skin, Range::ge(0));
-  r.integer("threads", s.threads, 1, 1024);
+  r.integer("threads", s.threads, 1, 256);  // core::compile's limit
   r.integer("sort_interval", s.sortInterval, 0, std::numeric_limits<int>::max());
   r.number("overlap_warning", s.overlapWarning, Range::gt(0));
 }

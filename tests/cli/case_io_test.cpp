@@ -300,6 +300,9 @@ TEST(CaseIoErrors, BriefExample) {
 
 TEST(CaseIoErrors, MaterialRanges) {
   EXPECT_EQ(oneError({{"material", {{"density_kg_m3", 0}}}}), "case.json: /material/density_kg_m3: expected a number > 0, got 0");
+  // The reader's bound is core::compile's: 512 threads used to pass here and fail in the
+  // compile, with no file named.
+  EXPECT_EQ(oneError({{"solver", {{"threads", 512}}}}), "case.json: /solver/threads: expected an integer in [1, 256], got 512");
   EXPECT_EQ(oneError({{"material", {{"density_kg_m3", "heavy"}}}}),
             "case.json: /material/density_kg_m3: expected a number > 0, got \"heavy\"");
   EXPECT_EQ(oneError({{"material", {{"youngs_modulus_pa", -1e7}}}}),
@@ -340,7 +343,7 @@ TEST(CaseIoErrors, CollectsAllErrors) {
   EXPECT_EQ(lines[0], "case.json: /material/density_kg_m3: expected a number > 0, got -1");
   EXPECT_EQ(lines[1], "case.json: /material/friction: expected a number >= 0, got -0.2");
   EXPECT_EQ(lines[2], "case.json: /gravity_m_s2: expected a non-zero vector [gx, gy], got [0,0]");
-  EXPECT_EQ(lines[3], "case.json: /solver/threads: expected an integer in [1, 1024], got 0");
+  EXPECT_EQ(lines[3], "case.json: /solver/threads: expected an integer in [1, 256], got 0");
 }
 
 TEST(CaseIoErrors, TopLevelAndSchema) {

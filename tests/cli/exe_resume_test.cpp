@@ -409,6 +409,42 @@ TEST(ExeResume, RollWithATrialStepResumesBitIdenticalInEitherPhase) {
   expectSameOutputs(s.dir() / "ref", s.dir() / "a");
 }
 
+// A roll interrupted among its critical-amplitude runs (M3), after a trial step that was kept
+// (0.1 m/s on the tiny hold, as in ExeRoll's kept trial). The checkpoint of that phase holds
+// the finished main series and the bisection runs done; the resumed run must also know that
+// the trial was kept, the steps it ran and its step (for fastest_contact_steps). Before
+// 2026-12-24 it read the trial back as not kept with 0 steps and took the solver's step:
+// result.json differed. SIGINT at the 1st bisection run's report, so the run stops at the
+// 2nd; then to the end. Bisection runs of 0.3 s from rest between 0.05 and 0.4 m.
+TEST(ExeResume, RollResumedAmongItsCriticalAmplitudeRunsIsBitIdentical) {
+  Sandbox s;
+  s.write("vessel.json", kTinyVessel);
+  s.write("case.json", kTinyCase);
+  const std::vector<std::string> extra{
+      "--set", "/roll/trial_step={\"impact_speed_m_s\": 0.1}",
+      "--set",
+      "+/margins/critical_amplitude={\"enabled\": true, \"a_min_m\": 0.05, \"a_max_m\": 0.4, \"scan_points\": 3, "
+      "\"tolerance_m\": 0.1, \"duration_s\": 0.3}"};
+  auto more = [&](std::vector<std::string> v) {
+    v.insert(v.end(), extra.begin(), extra.end());
+    return v;
+  };
+  const Outcome ref = s.run(rollArgs("ref", extra));
+  ASSERT_EQ(ref.code, 0) << ref.err;
+  const auto j = nlohmann::json::parse(slurp(s.dir() / "ref/result.json"));
+  ASSERT_TRUE(j["trial_step"].is_object());
+  ASSERT_TRUE(j["trial_step"]["kept"].get<bool>()) << "the trial is kept";
+  ASSERT_GT(j["trial_step"]["steps"].get<std::uint64_t>(), 0u);
+  ASSERT_GE(j["m3_critical_amplitude"]["runs"].get<int>(), 3) << j["m3_critical_amplitude"].dump();
+
+  const Outcome a = s.run(rollArgs("a", extra), signalAt("critical amplitude#1"));
+  ASSERT_EQ(a.code, 130) << a.err;
+  ASSERT_TRUE(fs::exists(s.dir() / "a/resume.bin"));
+  const Outcome a2 = s.run(rollArgs("a", more({"--resume"})));
+  ASSERT_EQ(a2.code, 0) << a2.err;
+  expectSameOutputs(s.dir() / "ref", s.dir() / "a");
+}
+
 TEST(ExeResume, PrescribedRollResumesBitIdentical) {
   // The prescribed roll (roll.prescribed) keeps no hull state of its own: the hold's angle,
   // rate and acceleration come from the law at the checkpoint's time. 8 deg with a ramp of

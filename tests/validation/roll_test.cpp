@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 #include "bulkshift/assess/roll.hpp"
@@ -262,6 +263,31 @@ TEST(RollMargins, CriticalAmplitudeBisectsToTolerance) {
   EXPECT_LT(c.lowerBound, 0.0333 + 1e-12);
   const CriticalAmplitude none = criticalAmplitude(4.4, [](double, double) { return false; }, spec, np, CancelToken{});
   EXPECT_FALSE(none.found);
+}
+
+// A tolerance finer than the doubles between the bracket's ends (1e-20 m at 0.03 m, where
+// they are 3.5e-18 m apart) once looped for ever, a full run each turn: the bisection now
+// stops where lo and hi are adjacent doubles. It cannot take more than the 64-odd halvings
+// of a double's bits; the callback throws past 200 runs so that a regression fails instead
+// of hanging.
+TEST(RollMargins, CriticalAmplitudeStopsAtTheResolutionOfADouble) {
+  CriticalAmplitudeSpec spec;
+  spec.aMin = 0.005;
+  spec.aMax = 0.1;
+  spec.scanPoints = 6;
+  spec.tolerance = 1e-20;
+  int runs = 0;
+  auto caps = [&runs](double a, double) {
+    if (++runs > 200) throw std::runtime_error("the bisection does not end");
+    return a > 0.0333;
+  };
+  NullProgress np;
+  const CriticalAmplitude c = criticalAmplitude(4.4, caps, spec, np, CancelToken{});
+  ASSERT_TRUE(c.found);
+  EXPECT_EQ(c.amplitude, std::nextafter(c.lowerBound, 1.0)) << "adjacent doubles";
+  EXPECT_GT(c.amplitude, 0.0333);
+  EXPECT_LE(c.lowerBound, 0.0333);
+  EXPECT_LT(runs, 80);
 }
 
 // ---- cargo flow per half-cycle (roll_analysis.cpp: halfCycles, cargoFlow) -------------------

@@ -291,6 +291,7 @@ CriticalAmplitude criticalAmplitude(double omega, const std::function<bool(doubl
     if (hi < 0) continue;
     while (hi - lo > spec.tolerance) {
       const double m = 0.5 * (lo + hi);
+      if (m <= lo || m >= hi) break;  // lo and hi are adjacent doubles: as fine as it gets
       (run(m, ph) ? hi : lo) = m;
     }
     if (hi < best) {

@@ -30,6 +30,10 @@ namespace {
 
 constexpr const char* kRollSchema = "bulkshift.roll/1";
 
+// The most samples one run's history may keep (roll.duration_s and each critical-amplitude
+// run's duration_s, over roll.sample_interval_s): beyond it the history would exhaust the memory.
+constexpr double kMaxSamples = 1e7;
+
 bool degrees(ObjectReader& r, std::string_view key, double& rad, const Range& range) {
   double d = rad / kDegToRad;
   if (!r.number(key, d, range)) return false;
@@ -115,7 +119,7 @@ void readRoll(const Reporter& rep, const json* node, RollRequest& q) {
   r.number("sample_interval_s", q.run.sampleInterval, Range::gt(0));
   // The history keeps a sample every sample_interval_s: refuse a run whose history would
   // exhaust the memory (or that would run for days) up front.
-  if (constexpr double kMaxSamples = 1e7; q.run.duration / q.run.sampleInterval > kMaxSamples) {
+  if (q.run.duration / q.run.sampleInterval > kMaxSamples) {
     const std::string_view key = r.has("duration_s") ? "duration_s" : "sample_interval_s";
     rep.expected(r.pointer(key),
                  "at most 1e7 samples (duration_s / sample_interval_s; " + detail::formatNumber(q.run.duration) + " s / " +
@@ -173,6 +177,12 @@ void readMargins(const Reporter& rep, const json* node, RollRequest& q) {
   c.integer("scan_points", s.scanPoints, 2, 1000);
   c.number("tolerance_m", s.tolerance, Range::gt(0));
   c.number("duration_s", s.duration, Range::gt(0));
+  // Each bisection run keeps its history too (roll.sample_interval_s, read before).
+  if (s.duration / q.run.sampleInterval > kMaxSamples)
+    rep.expected(c.pointer("duration_s"),
+                 "at most 1e7 samples (duration_s / roll.sample_interval_s; " + detail::formatNumber(s.duration) + " s / " +
+                     detail::formatNumber(q.run.sampleInterval) + " s)",
+                 c.get("duration_s"));
   if (const json* v = c.get("phases_deg")) {
     std::vector<double> ph;
     bool good = v->is_array() && !v->empty();
@@ -647,6 +657,8 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
     if ((resumed->trialPhase != 0) != (trialModel != nullptr)) corrupt("trial step");
     if (trialModel) {
       trialPhase = resumed->trialPhase;
+      // A main run that finished in phase 1 (the checkpoint is of the critical amplitudes) kept its trial.
+      trial->kept = trialPhase == 1 && resumed->phase == rollresume::Data::Critical;
       trial->steps = resumed->trialSteps;
       trial->stoppedAt = resumed->trialStoppedAt;
       trial->approachSpeed = resumed->trialApproachSpeed;
@@ -685,6 +697,7 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
   }
   if (resumed && resumed->phase == rollresume::Data::Critical) {
     res.series = resumed->sim.series;  // the main run had finished
+    if (gp && trialPhase == 1) gran.model = trialModel;  // its step: the kept trial's
   } else {
     if (trialPhase == 1 && !resumed) startFromPacking(trialModel);
     if (resumed) {
@@ -715,6 +728,7 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
     if (trialPhase == 1) {
       trial->steps = res.series.steps;
       trial->kept = !res.series.approachStop;
+      noteTrial();  // the steps it ran, for a checkpoint of what follows
       if (!trial->kept) {
         trial->stoppedAt = res.series.maxApproachTime;
         trial->approachSpeed = res.series.maxApproachSpeed;

@@ -412,6 +412,15 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
       throw core::InputError(d);
     }
   }
+  // A cargo given twice would run its cases twice, into the same folders at once.
+  for (std::size_t i = 0; i < req.cargoes.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (req.cargoes[k] == req.cargoes[i]) {
+        core::Diagnostics d;
+        d.error("--cargo", std::string("expected each cargo once (frozen, granular), got ") +
+                               (req.cargoes[i] == CargoMode::Frozen ? "frozen" : "granular") + " twice");
+        throw core::InputError(d);
+      }
   const int rank = group.rank(), ranks = std::max(1, group.size());
   // The case is read (and every problem reported) before any run; every rank does the same,
   // so a bad case stops them all alike before the collective below.
