@@ -12,6 +12,9 @@
 
 #include "bulkshift/assess/assessment.hpp"
 #include "bulkshift/assess/condition.hpp"
+#include "bulkshift/assess/roll.hpp"
+#include "bulkshift/rules/catalogue.hpp"
+#include "bulkshift/rules/engine.hpp"
 #include "bulkshift/core/diagnostics.hpp"
 #include "bulkshift/core/vec.hpp"
 
@@ -206,6 +209,29 @@ TEST(AssessmentGrain, GrainHeelOnTheBoxAgainstTheWallSidedIntercept) {
   EXPECT_LT(std::fabs(g.residualArea - res) / res, 1e-4);
 }
 
+// A filled-trimmed grain hold full to the deck: the 15 deg shift of a full section moves
+// nothing, and what the Grain Code shifts there is the voids under the deck and hatch, which
+// are not modelled. Its grain facts are then missing (MANUAL), as for a filled untrimmed hold,
+// not a VHM of 0 that passes A 7. Filled short of the deck, the geometric VHM stands.
+TEST(AssessmentGrain, AFilledTrimmedHoldFullToTheDeckNeedsTheGrainTables) {
+  auto withHold = [](double fillHeight) {
+    nlohmann::json j = boxCondition();
+    j["holds"] = nlohmann::json::parse(R"([{"name": "h", "section_m": [[-5,1],[5,1],[5,9],[-5,9]], "length_m": 10,
+        "compartment": "filled_trimmed", "cargo": {"bcsn": "WHEAT", "group": "C", "grain": true, "cohesive": false,
+        "bulk_density_t_per_m3": 0.78, "angle_of_repose_deg": 25, "aor_method": "tilting_box"}}])");
+    j["holds"][0]["fill"] = {{"height_m", fillHeight}};
+    return computeFacts(parseCondition(j, "c.json", ""));
+  };
+  const AssessmentResult full = withHold(9.0);  // the level surface in hull axes: the deck
+  EXPECT_EQ(full.facts.ship.count("grain.lambda0_m"), 0u);
+  bool noted = false;
+  for (const auto& n : full.details.notes) noted = noted || n.find("h: filled trimmed to the deck: give grain_table_vhm_m4") == 0;
+  EXPECT_TRUE(noted);
+  const AssessmentResult part = withHold(8.0);
+  ASSERT_EQ(part.facts.ship.count("grain.lambda0_m"), 1u);
+  EXPECT_GT(std::get<double>(part.facts.ship.at("grain.lambda0_m").value), 0.0);
+}
+
 TEST(AssessmentExamples, EveryShippedConditionAssesses) {
   const char* src = std::getenv("BULKSHIFT_SOURCE_DIR");
   ASSERT_NE(src, nullptr);
@@ -253,6 +279,93 @@ TEST(AssessmentCondition, EveryProblemAtOnceWithItsPointer) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("c.json: /ship/vessel/hull/beam_m"), std::string::npos) << e.what();
   }
+}
+
+// ---- the coupled roll's facts (setRollFacts) ------------------------------------------------
+// A shift that leaves no equilibrium below the limiting angle (residualStability: found false,
+// the heel at the limit, M1 = -1) is a capsize in the shift: the M1 and shift-heel rules must
+// FAIL. Before 2026-12-24 neither fact was set, so both rules read MANUAL and the verdict was
+// "incomplete" for a ship the simulation had capsized. A value that is not finite is left out
+// with a warning (no NaN reaches the sheet, whose validate() would refuse it).
+TEST(AssessmentRoll, NoEquilibriumAfterTheShiftFailsAndNonFiniteFactsAreLeftOut) {
+  AssessmentResult a = computeFacts(parseCondition(boxCondition(), "box.json", ""));
+  RollResult rol;
+  rol.response.valid = true;
+  rol.response.meanAmplitude = 10.0 * kDeg;
+  rol.series.minEnergyMargin = 0.3;
+  rol.residual.found = false;
+  rol.residual.heel = -35.0 * kDeg;
+  rol.residual.margin = -1.0;
+  std::vector<std::string> warnings;
+  setRollFacts(rol, "coupled roll test.json", a.facts, warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("no equilibrium below the limiting angle (35.00 deg)"), std::string::npos) << warnings[0];
+  EXPECT_NEAR(std::get<double>(a.facts.ship.at("roll.shift_heel_deg").value), 35.0, 1e-12);
+  EXPECT_EQ(std::get<double>(a.facts.ship.at("capsize.m1_margin").value), -1.0);
+  const rules::Catalogue cat = rules::Catalogue::load(rules::Catalogue::defaultRoot());
+  auto verdictOf = [&](const char* id) {
+    for (const auto& f : rules::evaluate(cat, a.facts))
+      if (f.ruleId == id) return f.verdict;
+    ADD_FAILURE() << id << " not evaluated";
+    return rules::Verdict::NotApplicable;
+  };
+  EXPECT_EQ(verdictOf("bulkshift.m1_residual"), rules::Verdict::Fail);
+  EXPECT_EQ(verdictOf("bulkshift.shift_heel"), rules::Verdict::Fail);
+
+  AssessmentResult b = computeFacts(parseCondition(boxCondition(), "box.json", ""));
+  rol.residual.found = true;
+  rol.residual.heel = 2.0 * kDeg;
+  rol.residual.margin = std::nan("");
+  warnings.clear();
+  setRollFacts(rol, "coupled roll test.json", b.facts, warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("no finite residual-stability margin M1"), std::string::npos) << warnings[0];
+  EXPECT_EQ(b.facts.ship.count("capsize.m1_margin"), 0u);
+  EXPECT_NEAR(std::get<double>(b.facts.ship.at("roll.shift_heel_deg").value), 2.0, 1e-12);
+}
+
+// ---- hydrostatic tables ----------------------------------------------------------------------
+// The box ship as booklet tables (its displacement, KG, KM and draught; GZ read off handGz).
+nlohmann::json tablesCondition(double lastHeelDeg) {
+  nlohmann::json j = boxCondition();
+  nlohmann::json gz = nlohmann::json::array();
+  for (double h = 0.0; h <= lastHeelDeg + 1e-9; h += 5.0) gz.push_back({h, handGz(h * kDeg)});
+  j["ship"].erase("vessel");
+  j["ship"]["tables"] = {{"displacement_t", 12300.0}, {"kg_m", KG}, {"km_m", KB + BM}, {"draft_m", T},
+                         {"deck_edge_immersion_deg", 30.96}, {"gz_m", gz}};
+  j["ship"]["length_m"] = L;
+  j["ship"]["breadth_m"] = B;
+  j["ship"]["depth_m"] = D;
+  return j;
+}
+
+// A GZ table that stops short of the angles the checks reach (the IS Code areas to 40 deg, the
+// weather criterion's phi2 to 50 deg) is refused: the curve used to be held flat past its last
+// point, so a table to 20 deg passed the 30-40 deg area on made-up values. With a flooding
+// angle below 50 deg the table need only reach it.
+TEST(AssessmentTables, ACurveShortOfTheCriteriaAnglesIsRefused) {
+  auto error = [](const nlohmann::json& j) {
+    try {
+      (void)parseCondition(j, "c.json", "");
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string m = error(tablesCondition(20.0));
+  EXPECT_NE(m.find("c.json: /ship/tables/gz_m/4/0: expected a curve up to at least 50 deg"), std::string::npos) << m;
+  EXPECT_NE(m.find("the last point's heel, got 20.0"), std::string::npos) << m;
+  EXPECT_EQ(error(tablesCondition(50.0)), "accepted");
+  nlohmann::json flooded = tablesCondition(35.0);
+  flooded["ship"]["flooding_angle_deg"] = 35.0;
+  EXPECT_EQ(error(flooded), "accepted");
+  flooded["ship"]["flooding_angle_deg"] = 36.0;
+  EXPECT_NE(error(flooded).find("expected a curve up to at least 36 deg"), std::string::npos) << error(flooded);
+  // Accepted, the table gives the vessel's IS Code areas to the table's resolution (5 deg
+  // chords of a convex-then-concave curve: within 1 %).
+  const AssessmentResult r = computeFacts(parseCondition(tablesCondition(60.0), "c.json", ""));
+  const AssessmentResult v = computeFacts(parseCondition(boxCondition(), "box.json", ""));
+  EXPECT_NEAR(r.details.isCode.area0to40, v.details.isCode.area0to40, 0.01 * v.details.isCode.area0to40);
 }
 
 }  // namespace

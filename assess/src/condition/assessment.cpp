@@ -151,6 +151,10 @@ AssessmentResult computeFacts(const LoadingCondition& c) {
   }
   d.deckEdgeImmersion = curve.deckEdgeImmersion;
   d.floodingAngle = curve.floodingAngle;
+  if (!curve.floodingAngle)
+    d.notes.push_back("no flooding angle (none given" + std::string(ship.tables ? "" : ", and the vessel has no downflooding point") +
+                      "): the areas run to 40 deg and the weather criterion's phi2 to 50 deg as if no opening "
+                      "immersed before; give ship.flooding_angle_deg if one does");
   d.isCode = isCodeCriteria(curve);
 
   // The weather criterion.
@@ -197,7 +201,19 @@ AssessmentResult computeFacts(const LoadingCondition& c) {
       vh = surfaceShiftVhm(h.section, h.length, d.fills[i].height, angle);
       const double factor = partly ? 1.12 : 1.06;
       vh.vhm *= factor;
-      if (grain)
+      double xMin = 0.0, xMax = 0.0;
+      for (const auto& q : h.section) {
+        xMin = std::min(xMin, q.x());
+        xMax = std::max(xMax, q.x());
+      }
+      // No shift beyond round-off (a full section moves its cargo by ~1e-15 of its breadth).
+      if (grain && !partly && !(std::fabs(vh.shiftX) > 1e-9 * (xMax - xMin))) {
+        // Full to the deck: the assumed shift is that of the voids under the deck and hatch
+        // (Grain Code Part B), which are not modelled; a VHM of 0 would pass A 7 unearned.
+        grainKnown = false;
+        d.notes.push_back(h.name + ": filled trimmed to the deck: give grain_table_vhm_m4 (the voids under the deck "
+                                   "and hatch, Grain Code Part B, are not modelled)");
+      } else if (grain)
         d.notes.push_back(h.name + ": VHM " + fmt(vh.vhm) + " m4 from the hold section, surface shifted " +
                           fmt(angle * kRad, "%.0f") + " deg (Grain Code Part B), times " + fmt(factor, "%.2f") +
                           " for the vertical shift with the actual cargo KG (B 1.3, [S] in rules.md 3.3: to verify)");
@@ -555,6 +571,38 @@ void markNotSimulated(std::vector<rules::Finding>& fs, const rules::FactSheet& s
 
 }  // namespace
 
+void setRollFacts(const RollResult& rol, const std::string& srcR, rules::FactSheet& s, std::vector<std::string>& warnings) {
+  // A number that is not finite is no fact: it is left out (its rules are then MANUAL) and said.
+  auto finite = [&](double x, const char* what) {
+    if (std::isfinite(x)) return true;
+    warnings.push_back(std::string("the coupled roll gave no finite ") + what + ": its rules are left to a manual check");
+    return false;
+  };
+  const double amp = rol.response.valid ? rol.response.meanAmplitude : rol.series.maxAbsRoll;
+  if (finite(amp, "roll amplitude"))
+    s.setNumber("roll.expected_amplitude_deg", amp * kRad, "deg", Provenance::Simulated,
+                srcR + (rol.response.valid ? " (mean amplitude)" : " (largest roll; window too short)"));
+  // With no equilibrium below the limiting angle the shift capsizes the ship: the heel is
+  // the limit and M1 is -1 (residualStability), a FAIL, not a fact left unknown.
+  const std::string srcM1 =
+      srcR + (rol.residual.found ? "" : " (no equilibrium below the limiting angle: capsize in the simulated shift)");
+  if (!rol.residual.found)
+    warnings.push_back("the simulated cargo shift leaves no equilibrium below the limiting angle (" +
+                       fdeg(std::fabs(rol.residual.heel)) + " deg): the ship would capsize in it");
+  if (finite(rol.residual.heel, "heel after the cargo shift"))
+    s.setNumber("roll.shift_heel_deg", std::fabs(rol.residual.heel) * kRad, "deg", Provenance::Simulated, srcM1);
+  if (finite(rol.residual.margin, "residual-stability margin M1"))
+    s.setNumber("capsize.m1_margin", rol.residual.margin, "1", Provenance::Simulated, srcM1);
+  if (std::isfinite(rol.series.minEnergyMargin))
+    s.setNumber("capsize.m2_energy_margin_min", rol.series.minEnergyMargin, "1", Provenance::Simulated, srcR);
+  if (rol.critical && rol.request.wave.amplitude > 0.0) {
+    const double ratio = (rol.critical->found ? rol.critical->amplitude : rol.request.critical.aMax) / rol.request.wave.amplitude;
+    if (finite(ratio, "critical-amplitude ratio M3"))
+      s.setNumber("capsize.m3_amplitude_ratio_min", ratio, "1", Provenance::Simulated,
+                  srcR + (rol.critical->found ? "" : " (no capsize up to the scan's top: a lower bound)"));
+  }
+}
+
 AssessmentResult runAssessment(const AssessmentRequest& req, ProgressSink& progress, const CancelToken& cancel) {
   for (const auto f : req.formats)
     if (f == ReportFormat::Pdf) {
@@ -646,20 +694,7 @@ AssessmentResult runAssessment(const AssessmentRequest& req, ProgressSink& progr
       const RollResult rol = runRoll(rr, progress, cancel);
       rollRan = true;
       const std::string srcR = "coupled roll " + c.simulate.rollCase;
-      const double amp = rol.response.valid ? rol.response.meanAmplitude : rol.series.maxAbsRoll;
-      s.setNumber("roll.expected_amplitude_deg", amp * kRad, "deg", Provenance::Simulated,
-                  srcR + (rol.response.valid ? " (mean amplitude)" : " (largest roll; window too short)"));
-      if (rol.residual.found) {
-        s.setNumber("roll.shift_heel_deg", std::fabs(rol.residual.heel) * kRad, "deg", Provenance::Simulated, srcR);
-        s.setNumber("capsize.m1_margin", rol.residual.margin, "1", Provenance::Simulated, srcR);
-      }
-      if (std::isfinite(rol.series.minEnergyMargin))
-        s.setNumber("capsize.m2_energy_margin_min", rol.series.minEnergyMargin, "1", Provenance::Simulated, srcR);
-      if (rol.critical && rol.request.wave.amplitude > 0.0) {
-        const double ratio = (rol.critical->found ? rol.critical->amplitude : rr.critical.aMax) / rol.request.wave.amplitude;
-        s.setNumber("capsize.m3_amplitude_ratio_min", ratio, "1", Provenance::Simulated,
-                    srcR + (rol.critical->found ? "" : " (no capsize up to the scan's top: a lower bound)"));
-      }
+      setRollFacts(rol, srcR, s, d.warnings);
       sim.paragraphs.push_back("Coupled roll (" + std::string(rr.cargo == CargoMode::Granular ? "granular" : "frozen") +
                                " cargo): wave A = " + fmt(rr.wave.amplitude) + " m, omega = " + fmt(rr.wave.omega) +
                                " rad/s; largest roll " + fdeg(rol.series.maxAbsRoll) + " deg, mean amplitude " +

@@ -1,6 +1,7 @@
 // Loading-condition files (schema "bulkshift.condition/1"): JSON -> LoadingCondition, every
 // problem reported as "<file>: <pointer>: expected <what>, got <value>", all at once, in one
 // core::InputError. Field by field with units: docs/loading-condition.md.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -221,6 +222,22 @@ void readShip(const Reporter& rep, const json& doc, const std::string& baseDir, 
   r.number("windage_area_m2", s.windageArea, Range::gt(0.0), true);
   r.number("windage_lever_m", s.windageLever, Range::gt(0.0), true);
   readAngle(r, "flooding_angle_deg", s.floodingAngle, Range::between(0.0, false, 90.0, true));
+  // The checks integrate and search the curve up to 40 deg (IS Code areas) and phi2 = 50 deg
+  // (weather criterion), or the flooding angle when it is smaller: a table must reach that
+  // far (past its last point it would be made up).
+  if (s.tables && !s.tables->curve.empty()) {
+    const char* key = s.tables->curveIsKn ? "kn_m" : "gz_m";
+    const json* pts = child(r.get("tables"), key);
+    const double need = std::min(50.0 * core::kDegToRad, s.floodingAngle.value_or(50.0 * core::kDegToRad));
+    if (pts && pts->is_array() && pts->size() == s.tables->curve.size() && s.tables->curve.back().first < need - 1e-12) {
+      const std::size_t last = pts->size() - 1;
+      rep.expected(detail::childPointer("/ship/tables/" + std::string(key), last) + "/0",
+                   "a curve up to at least " + detail::formatNumber(need * core::kRadToDeg) +
+                       " deg (the IS Code's areas to 40 deg and the weather criterion's phi2 to 50 deg, or the "
+                       "flooding angle when smaller): the last point's heel",
+                   &(*pts)[last][0]);
+    }
+  }
   auto optBool = [&](std::string_view k, std::optional<bool>& out) {
     bool b = false;
     if (r.has(k) && r.boolean(k, b)) out = b;

@@ -59,6 +59,16 @@ struct AssessmentResult {
 /// Throws core::InputError for an impossible condition (e.g. a displacement the hull cannot float).
 AssessmentResult computeFacts(const LoadingCondition& c);
 
+struct RollResult;
+
+/// The facts a coupled roll gives the rules: roll.expected_amplitude_deg (its mean amplitude),
+/// roll.shift_heel_deg and capsize.m1_margin (M1 after the simulated shift; with no
+/// equilibrium below the limiting angle, the limit and -1: a capsize in the shift),
+/// capsize.m2_energy_margin_min and capsize.m3_amplitude_ratio_min. A value that is not finite
+/// is left out (its rules then MANUAL) with a warning; `source` names the run in each fact.
+void setRollFacts(const RollResult& roll, const std::string& source, rules::FactSheet& facts,
+                  std::vector<std::string>& warnings);
+
 /// Runs the assessment; writes the requested formats into req.outDir (atomically). PDF is
 /// not available in this build (throws core::InputError saying so before any work). Throws
 /// core::InputError, core::RunError, rules::CatalogueError, Cancelled.
