@@ -6,7 +6,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <map>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -230,6 +234,66 @@ TEST(AssessmentGrain, AFilledTrimmedHoldFullToTheDeckNeedsTheGrainTables) {
   const AssessmentResult part = withHold(8.0);
   ASSERT_EQ(part.facts.ship.count("grain.lambda0_m"), 1u);
   EXPECT_GT(std::get<double>(part.facts.ship.at("grain.lambda0_m").value), 0.0);
+}
+
+// Declared angles reach the rules as they were written. Read in degrees and kept in rad, 30
+// deg came back as 29.999999999999996 and 12 deg as 12.000000000000002, one unit in the last
+// place from a rule's exact limit; the shipboard conversion rule (alpha_t <= alpha_s + 3 deg)
+// compares two such round trips. Every tilting-box value on the 30 and 35 deg limits falls in
+// the category the code gives it (30: grain provisions, 5.3.2; 35: 5.3.3), and no shipboard
+// value from 20 to 45 deg by 0.1 fails its own conversion.
+TEST(AssessmentCargo, DeclaredAnglesMeetTheRulesLimitsExactly) {
+  const rules::Catalogue cat = rules::Catalogue::load(rules::Catalogue::defaultRoot());
+  auto verdicts = [&](double aorDeg, const char* method) {
+    nlohmann::json j = boxCondition();
+    j["holds"] = nlohmann::json::parse(R"([{"name": "h", "section_m": [[-5,1],[5,1],[5,9],[-5,9]], "length_m": 10,
+        "fill": {"height_m": 5}, "surface_unevenness_m": 0.5, "cargo": {"bcsn": "X", "group": "C", "cohesive": false,
+        "bulk_density_t_per_m3": 0.8}}])");
+    j["holds"][0]["cargo"]["angle_of_repose_deg"] = aorDeg;
+    j["holds"][0]["cargo"]["aor_method"] = method;
+    const AssessmentResult a = computeFacts(parseCondition(j, "c.json", ""));
+    std::map<std::string, rules::Verdict> v;
+    for (const auto& f : rules::evaluate(cat, a.facts)) v[f.ruleId] = f.verdict;
+    return v;
+  };
+  const auto na = rules::Verdict::NotApplicable;
+  for (double a : {29.9, 30.0, 30.1, 34.9, 35.0, 35.1}) {
+    SCOPED_TRACE(a);
+    const auto v = verdicts(a, "tilting_box");
+    EXPECT_EQ(v.at("imsbc.5.3.2.grain_provisions") != na, a <= 30.0);
+    EXPECT_EQ(v.at("imsbc.5.3.3.trim_30_35") != na, a > 30.0 && a <= 35.0);
+    EXPECT_EQ(v.at("imsbc.5.3.4.trim_over_35") != na, a > 35.0);
+  }
+  for (int k = 200; k <= 450; ++k) {
+    const double a = k / 10.0;
+    EXPECT_EQ(verdicts(a, "shipboard").at("imsbc.app2.2.2.shipboard_conversion"), rules::Verdict::Pass) << a;
+  }
+}
+
+// The weather criterion's tables come from the catalogue the assessment is given, the one
+// whose rules it evaluates and whose hashes the report prints (before 2026-12-24 always from
+// the default one). A copy with every X1 halved halves phi1 = 109 k X1 X2 sqrt(r s).
+TEST(AssessmentBox, WeatherTablesComeFromTheGivenCatalogue) {
+  const fs::path copy = fs::temp_directory_path() / ("bulkshift_catalogue_" + std::to_string(::getpid()));
+  fs::remove_all(copy);
+  fs::copy(rules::Catalogue::defaultRoot(), copy, fs::copy_options::recursive);
+  const fs::path tf = copy / "is-code" / "2008" / "tables" / "weather_criterion.json";
+  nlohmann::json t = nlohmann::json::parse(std::ifstream(tf));
+  int halved = 0;
+  for (auto& tab : t["tables"])
+    if (tab["name"] == "X1")
+      for (auto& pt : tab["points"]) {
+        pt[1] = pt[1].get<double>() * 0.5;
+        ++halved;
+      }
+  ASSERT_GT(halved, 5);
+  std::ofstream(tf) << t.dump(1);
+  const LoadingCondition c = parseCondition(boxCondition(), "box.json", "");
+  const AssessmentResult def = computeFacts(c);
+  const AssessmentResult half = computeFacts(c, copy.string());
+  fs::remove_all(copy);
+  ASSERT_GT(def.details.phi1, 0.0);
+  EXPECT_NEAR(half.details.phi1, 0.5 * def.details.phi1, 1e-12 * def.details.phi1);
 }
 
 TEST(AssessmentExamples, EveryShippedConditionAssesses) {

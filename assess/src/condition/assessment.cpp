@@ -35,6 +35,10 @@ constexpr double kRad = core::kRadToDeg;
 
 std::string fmt(double x, const char* f = "%.4g") { return detail::printNum(x + 0.0, f, "-"); }  // + 0.0: no "-0"
 std::string fdeg(double rad) { return fmt(rad * kRad, "%.2f"); }
+/// A declared angle (read in degrees, kept in rad) back in degrees as it was written: the rad
+/// round trip alone moves some (30 deg comes back 29.999999999999996, 12 deg 12.000000000000002)
+/// to the other side of a rule's exact limit. Rounded to 1e-9 deg, far below any declared digit.
+double declaredDeg(double rad) { return std::round(rad * kRad * 1e9) / 1e9; }
 
 /// Linear interpolation in a (heel, value) table; odd continuation below 0.
 double tableAt(const std::vector<std::pair<double, double>>& t, double phi) {
@@ -59,7 +63,7 @@ std::optional<double> tiltingBoxAor(const CargoSpec& c) {
 
 }  // namespace
 
-AssessmentResult computeFacts(const LoadingCondition& c) {
+AssessmentResult computeFacts(const LoadingCondition& c, const std::string& catalogueRoot) {
   AssessmentResult res;
   AssessmentDetails& d = res.details;
   rules::FactSheet& s = res.facts;
@@ -159,7 +163,8 @@ AssessmentResult computeFacts(const LoadingCondition& c) {
 
   // The weather criterion.
   {
-    const rules::Catalogue cat = rules::Catalogue::load(rules::Catalogue::defaultRoot());
+    const rules::Catalogue cat =
+        rules::Catalogue::load(catalogueRoot.empty() ? rules::Catalogue::defaultRoot() : fs::path(catalogueRoot));
     const rules::WeatherTables wt = rules::WeatherTables::fromCatalogue(cat);
     rules::RollAngleInputs in;
     in.breadth_m = ship.breadth;
@@ -239,11 +244,11 @@ AssessmentResult computeFacts(const LoadingCondition& c) {
   s.setNumber("ship.kg_m", d.kgSolid, "m", c.kgGiven || ship.tables ? Provenance::Declared : Provenance::Computed,
               c.kgGiven || ship.tables ? decl("kg_m") : "mass items");
   s.setNumber("ship.gm0_m", d.gmFluid, "m", Provenance::Computed, "KM - KG - FSM/Delta");
-  s.setNumber("ship.deck_edge_immersion_deg", d.deckEdgeImmersion * kRad, "deg",
+  s.setNumber("ship.deck_edge_immersion_deg", ship.tables ? declaredDeg(d.deckEdgeImmersion) : d.deckEdgeImmersion * kRad, "deg",
               ship.tables ? Provenance::Declared : Provenance::Computed,
               ship.tables ? decl("/ship/tables/deck_edge_immersion_deg") : "hydrostatics (free floating)");
   if (d.floodingAngle)
-    s.setNumber("ship.flooding_angle_deg", *d.floodingAngle * kRad, "deg",
+    s.setNumber("ship.flooding_angle_deg", ship.floodingAngle ? declaredDeg(*d.floodingAngle) : *d.floodingAngle * kRad, "deg",
                 ship.floodingAngle ? Provenance::Declared : Provenance::Computed,
                 ship.floodingAngle ? decl("/ship/flooding_angle_deg") : "vessel downflooding points");
   if (ship.isBulkCarrier) s.setBool("ship.is_bulk_carrier", *ship.isBulkCarrier, Provenance::Declared, decl("/ship/bulk_carrier"));
@@ -316,14 +321,15 @@ AssessmentResult computeFacts(const LoadingCondition& c) {
         decl(hp + (cg.densityFromStowageFactor ? "/cargo/stowage_factor_m3_per_t" : "/cargo/bulk_density_t_per_m3")));
     const auto aor = tiltingBoxAor(cg);
     if (aor) {
-      num("cargo.angle_of_repose_deg", *aor * kRad, "deg",
+      num("cargo.angle_of_repose_deg", cg.aorMethod == AorMethod::Simulated ? *aor * kRad : declaredDeg(*aor),
+          "deg",
           cg.aorMethod == AorMethod::Simulated ? Provenance::Simulated : Provenance::Declared,
           cg.aorMethod == AorMethod::Shipboard ? "shipboard value + 3 deg (IMSBC App. 2 2.2, to verify)"
                                                : decl(hp + "/cargo/angle_of_repose_deg"));
       hf["cargo.aor_method"] = rules::FactValue{std::string(toString(*cg.aorMethod)), "", Provenance::Declared,
                                                 decl(hp + "/cargo/aor_method")};
       if (cg.aorMethod == AorMethod::Shipboard)
-        num("cargo.aor_shipboard_deg", *cg.angleOfRepose * kRad, "deg", Provenance::Declared,
+        num("cargo.aor_shipboard_deg", declaredDeg(*cg.angleOfRepose), "deg", Provenance::Declared,
             decl(hp + "/cargo/angle_of_repose_deg"));
     }
     if (cg.moistureContentPct) num("cargo.moisture_content_pct", *cg.moistureContentPct, "pct", Provenance::Declared, decl(hp + "/cargo/moisture_content_pct"));
@@ -613,7 +619,7 @@ AssessmentResult runAssessment(const AssessmentRequest& req, ProgressSink& progr
     }
   const LoadingCondition& c = req.condition;
   progress.progress(0.0, "facts");
-  AssessmentResult res = computeFacts(c);
+  AssessmentResult res = computeFacts(c, req.catalogueRoot);
   AssessmentDetails& d = res.details;
   rules::FactSheet& s = res.facts;
   if (cancel.cancelled()) throw Cancelled{};

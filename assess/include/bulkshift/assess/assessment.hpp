@@ -56,8 +56,10 @@ struct AssessmentResult {
 };
 
 /// The facts and details of a condition without simulations or rules (what the tests check).
-/// Throws core::InputError for an impossible condition (e.g. a displacement the hull cannot float).
-AssessmentResult computeFacts(const LoadingCondition& c);
+/// The weather criterion's tables come from the catalogue at catalogueRoot ("" : the default),
+/// the one whose rules the assessment evaluates. Throws core::InputError for an impossible
+/// condition (e.g. a displacement the hull cannot float).
+AssessmentResult computeFacts(const LoadingCondition& c, const std::string& catalogueRoot = "");
 
 struct RollResult;
 
