@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <set>
+#include <sstream>
 #include <utility>
 
 #include "bulkshift/core/container.hpp"
@@ -1067,12 +1069,43 @@ void applySets(nlohmann::json& doc, const std::vector<std::string>& sets, const 
   if (diag.hasErrors()) throw core::InputError(std::move(diag));
 }
 
+std::string namedFilesDigest(const nlohmann::json& doc, const std::string& baseDir, const std::vector<std::string>& keys) {
+  if (!doc.is_object()) return "";
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
+  auto fold = [&h](const std::string& bytes) {
+    for (const unsigned char ch : bytes) {
+      h ^= ch;
+      h *= 1099511628211ULL;
+    }
+  };
+  bool any = false;
+  for (const auto& k : keys) {
+    const auto it = doc.find(k);
+    if (it == doc.end() || !it->is_string() || it->get_ref<const std::string&>().empty()) continue;
+    std::filesystem::path p(it->get_ref<const std::string&>());
+    if (p.is_relative() && !baseDir.empty()) p = std::filesystem::path(baseDir) / p;
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    fold(k);
+    fold(std::string(1, '\0'));
+    fold(in ? bytes.str() : std::string("(unreadable)"));
+    fold(std::string(1, '\0'));
+    any = true;
+  }
+  if (!any) return "";
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
 CaseSpec parseCase(const nlohmann::json& doc, const std::string& file, const std::string& baseDir) {
   core::Diagnostics diag;
   const Reporter rep{file, &diag};
   CaseSpec c;
   c.source = file;
   c.document = doc;
+  c.namedFiles = namedFilesDigest(doc, baseDir, {"material", "wall_material"});
   c.world = core::defaultWorldSpec();
 
   ObjectReader top(rep, &doc, "",

@@ -325,6 +325,19 @@ TEST(ExeResume, RollInterruptedAndResumedIsBitIdentical) {
   const Outcome other = s.run(rollArgs("a", {"--resume", "--amplitude", "0.02"}));
   EXPECT_EQ(other.code, 2) << other.err;
   EXPECT_NE(other.err.find("a/resume.bin: the checkpoint is of a different case"), std::string::npos) << other.err;
+  // ... and the same case document with its vessel file edited: the fingerprint covers the
+  // files the case names (before 2026-12-24 the new vessel was run from the old state).
+  {
+    std::string edited = kTinyVessel;
+    const std::string from = "\"hull_mass_kg\": 37.4";
+    ASSERT_NE(edited.find(from), std::string::npos);
+    edited.replace(edited.find(from), from.size(), "\"hull_mass_kg\": 38.4");
+    s.write("vessel.json", edited);
+    const Outcome changed = s.run(rollArgs("a", {"--resume"}));
+    EXPECT_EQ(changed.code, 2) << changed.err;
+    EXPECT_NE(changed.err.find("a/resume.bin: the checkpoint is of a different case"), std::string::npos) << changed.err;
+    s.write("vessel.json", kTinyVessel);
+  }
   const Outcome tilt = s.run({"tilt", kQuick, "--out", "a", "--resume"});
   EXPECT_EQ(tilt.code, 2) << tilt.err;
   EXPECT_NE(tilt.err.find("a/resume.bin: this is a checkpoint of `bulkshift roll`"), std::string::npos) << tilt.err;

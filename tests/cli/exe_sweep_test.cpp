@@ -161,6 +161,31 @@ TEST(ExeSweepInterrupt, ChangedCaseIsRunAgainNotResumed) {
   EXPECT_NEAR(j["duration_s"].get<double>(), 6.0, 0.01);
 }
 
+// ... and only for the same files the document names: the vessel file edited (the hull's mass,
+// the case document unchanged), the case runs again. Before 2026-12-24 it was reused, with the
+// old vessel's numbers.
+TEST(ExeSweepInterrupt, EditedVesselFileIsRunAgainNotResumed) {
+  exe::Sandbox s("sweep");
+  const std::string vessel = exe::slurp(exe::kSource + "/tests/fixtures/tiny-hold-barge.json");
+  s.write("vessel.json", vessel);
+  s.write("case.json", R"({"schema": "bulkshift.roll/1", "vessel": "vessel.json", "cargo": {"mode": "frozen"},
+    "fill": {"height_m": 0.03}, "wave": {"omega_rad_per_s": 4.0, "amplitude_m": 0.01}, "roll": {"duration_s": 2.0}})");
+  const std::vector<std::string> a{exe::kExe, "sweep", "case.json", "--omega", "4", "--amplitude", "0.01",
+                                   "--cargo", "frozen", "--out", "o"};
+  ASSERT_EQ(sweeptest::runProgram(s.dir(), a).code, 0);
+  const exe::Outcome same = sweeptest::runProgram(s.dir(), a);
+  ASSERT_EQ(same.code, 0) << same.err;
+  EXPECT_NE(same.out.find("1 cases (0 run, 1 resumed)"), std::string::npos) << same.out;
+  const std::string from = "\"hull_mass_kg\": 37.4";
+  ASSERT_NE(vessel.find(from), std::string::npos);
+  std::string edited = vessel;
+  edited.replace(edited.find(from), from.size(), "\"hull_mass_kg\": 38.4");
+  s.write("vessel.json", edited);
+  const exe::Outcome again = sweeptest::runProgram(s.dir(), a);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("1 cases (1 run, 0 resumed)"), std::string::npos) << again.out;
+}
+
 // The checkpoint of an interrupted case is used only for the same case document: after a
 // changed --duration it is removed and the case runs from its start.
 TEST(ExeSweepInterrupt, CheckpointOfAnotherCaseDocumentIsNotContinued) {

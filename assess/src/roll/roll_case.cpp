@@ -274,6 +274,7 @@ RollRequest parseRollCase(const nlohmann::json& doc, const std::string& file, co
   const Reporter rep{file, &diag};
   q.caseFile = file;
   q.document = doc;
+  q.inputFiles = namedFilesDigest(doc, baseDir, {"vessel", "material", "wall_material"});
   if (!doc.is_object()) {
     rep.expected("", "a roll case object", &doc);
     throw core::InputError(std::move(diag));
@@ -400,7 +401,8 @@ RollResult runRoll(const RollRequest& req, ProgressSink& progress, const CancelT
   const auto t0 = std::chrono::steady_clock::now();
   prepareOutputDir(req.outDir, progress);
   // Interruption and resume (docs/robustness.md): the checkpoint read, and the one a cancel writes.
-  const std::uint64_t fingerprint = resume::fingerprint(req.document, "roll");
+  // The document and the files it names (an edited vessel file is another case).
+  const std::uint64_t fingerprint = resume::fingerprint(req.document, "roll" + req.inputFiles);
   std::optional<rollresume::Data> resumed;
   if (!req.resumeFrom.empty())
     resumed = rollresume::decode(resume::read(req.resumeFrom, "roll", fingerprint), req.resumeFrom);

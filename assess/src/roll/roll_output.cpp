@@ -172,6 +172,7 @@ nlohmann::json RollResult::toJson() const {
   j["wall_seconds"] = wallSeconds;
   j["warnings"] = warnings;
   j["case_document"] = q.document;
+  j["input_files_digest"] = q.inputFiles;  // of the vessel and material files it names
   return j;
 }
 

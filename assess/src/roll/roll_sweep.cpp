@@ -373,10 +373,14 @@ nlohmann::json readResult(const fs::path& file) {
   }
 }
 
-/// Whether a case's result (readResult) was made from this case document: the test for
-/// reusing a finished case rather than running it.
-bool madeFrom(const nlohmann::json& result, const nlohmann::json& document) {
-  return result.is_object() && result.contains("case_document") && result["case_document"] == document;
+/// Whether a case's result (readResult) was made from this case document and the same files
+/// it names (vessel, materials: RollRequest::inputFiles): the test for reusing a finished
+/// case rather than running it.
+bool madeFrom(const nlohmann::json& result, const RollRequest& q) {
+  return result.is_object() && result.contains("case_document") && result["case_document"] == q.document &&
+         (result.contains("input_files_digest") && result["input_files_digest"].is_string()
+              ? result["input_files_digest"].get<std::string>()
+              : std::string()) == q.inputFiles;
 }
 
 }  // namespace
@@ -487,7 +491,7 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
           r.name = caseName(c, a, w, fill, q.packing.seed);
           q.outDir = (dir / "cases" / r.name).string();
           if (!req.tabulateOnly && static_cast<int>(k % static_cast<std::size_t>(ranks)) == rank) {
-            r.resumed = madeFrom(readResult(dir / "cases" / r.name / "result.json"), q.document);
+            r.resumed = madeFrom(readResult(dir / "cases" / r.name / "result.json"), q);
             // An unfinished case: a cancel leaves its checkpoint in its folder, and a case
             // interrupted so continues from there (bit-identical to an uninterrupted run). A
             // checkpoint of another case document (a changed --duration or --set) or a damaged
@@ -498,7 +502,7 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
               q.checkpointInterval = req.checkpointInterval;
               std::error_code ec;
               if (fs::exists(ck, ec)) {
-                if (resume::readable(ck.string(), "roll", resume::fingerprint(q.document, "roll"))) {
+                if (resume::readable(ck.string(), "roll", resume::fingerprint(q.document, "roll" + q.inputFiles))) {
                   q.resumeFrom = ck.string();
                   r.continued = true;
                 } else {
@@ -604,7 +608,7 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
     const fs::path file = dir / "cases" / r.name / "result.json";
     r.result = readResult(file);
     if (req.tabulateOnly) {
-      if (!madeFrom(r.result, requests[k].document)) r.result = nullptr;
+      if (!madeFrom(r.result, requests[k])) r.result = nullptr;
       continue;
     }
     for (int waited = 0; !r.result.is_object() && ranks > 1 && waited < 300; ++waited) {

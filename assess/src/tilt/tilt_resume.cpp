@@ -137,7 +137,7 @@ std::uint64_t tiltFingerprint(const TiltRequest& req) {
   o.vec(req.seeds);
   o.flag(req.output.snapshots);
   o.u64(static_cast<std::uint64_t>(req.output.vtkFrames));
-  return resume::fingerprint(req.base.document, o.b);
+  return resume::fingerprint(req.base.document, o.b + req.base.namedFiles);  // and its material files
 }
 
 }  // namespace bulkshift::assess

@@ -26,6 +26,7 @@ struct CaseSpec {
   OutputSpec output;
   std::string source;          ///< the file it came from ("" if built in code)
   nlohmann::json document;     ///< the document after --set edits, as read
+  std::string namedFiles;      ///< namedFilesDigest of its material files ("" : none named)
 };
 
 /// Reads a material object at `pointer` of document `doc` (file name `file` for messages).
@@ -43,6 +44,11 @@ nlohmann::json materialToJson(const core::MaterialSpec& m);
 void applySets(nlohmann::json& doc, const std::vector<std::string>& sets, const std::string& file);
 /// Parses a case document; relative material file references resolve against baseDir.
 CaseSpec parseCase(const nlohmann::json& doc, const std::string& file, const std::string& baseDir);
+/// The part of a case its document does not show: a digest (16 hex digits) of the bytes of
+/// each file that the top-level `keys` of `doc` name (a string value, relative to baseDir),
+/// with the key; "" when none does. A checkpoint or a finished sweep case is reused only for
+/// the same document and the same digest, so an edited vessel or material file runs afresh.
+std::string namedFilesDigest(const nlohmann::json& doc, const std::string& baseDir, const std::vector<std::string>& keys);
 /// Reads and parses a JSON file (duplicate keys are errors); throws core::InputError with
 /// "<file>: cannot open: ..." or "<file>: invalid JSON at line L, column C: ...".
 nlohmann::json loadJsonDocument(const std::string& path);

@@ -458,6 +458,7 @@ struct RollRequest {
   double csvInterval = 0.01;            ///< s
   std::string caseFile;
   nlohmann::json document;              ///< after --set edits
+  std::string inputFiles;               ///< namedFilesDigest of the vessel and material files it names
   std::string outDir;                   ///< "" : write nothing
   /// Interruption and resume (docs/robustness.md, "Interruption and resume"). When the run
   /// is cancelled after the fill, its state (the packing, the DEM and integrator state, the
