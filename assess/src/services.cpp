@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
+#include "num_text.hpp"
 #include "bulkshift/core/checkpoint.hpp"
 #include "bulkshift/core/output.hpp"
 #include "bulkshift/core/packing.hpp"
@@ -229,12 +231,49 @@ BenchResult runBench(const BenchRequest& req, ProgressSink& progress) {
     }
     model = compile(benchWorld(xhi - xlo, req.threads));
     ws = makeWorkspace(*model);
-    long long id;
-    double x, y, r;
-    while (f >> id >> x >> y >> r) {
+    // Every line checked (a malformed one used to end the reading silently, with the
+    // particles before it): blank lines and "#" comments skipped; the first 20 problems told.
+    Diagnostics bad;
+    int problems = 0;
+    auto problem = [&](int lineNo, const std::string& what) {
+      if (++problems <= 20) bad.error(req.bedFile + ": line " + std::to_string(lineNo), what);
+    };
+    std::map<std::pair<double, double>, int> at;  // exact centres -> line (coincident discs have no normal)
+    std::string line;
+    int lineNo = 1;
+    while (std::getline(f, line)) {
+      ++lineNo;
+      const auto first = line.find_first_not_of(" \t\r");
+      if (first == std::string::npos || line[first] == '#') continue;
+      std::istringstream ls(line);
+      long long id;
+      double x, y, r;
+      std::string rest;
+      if (!(ls >> id >> x >> y >> r) || (ls >> rest)) {
+        problem(lineNo, "expected 'id x y radius' (m), got \"" + line.substr(0, 80) + "\"");
+        continue;
+      }
+      if (!(r > 0.0) || !std::isfinite(r)) {
+        problem(lineNo, "expected a radius > 0 (m), got " + detail::printNum(r));
+        continue;
+      }
+      if (!(x > xlo && x < xhi && y > ylo) || !std::isfinite(y)) {
+        problem(lineNo, "expected a centre inside the box (xlo < x < xhi, y > ylo), got (" + detail::printNum(x) + ", " +
+                            detail::printNum(y) + ")");
+        continue;
+      }
+      const auto [it, fresh] = at.emplace(std::make_pair(x, y), lineNo);
+      if (!fresh) {
+        problem(lineNo, "expected a centre of its own, got line " + std::to_string(it->second) + "'s (" +
+                            detail::printNum(x) + ", " + detail::printNum(y) + ")");
+        continue;
+      }
       const MassProps mp = model->massOf(r, 0);
       s.addParticle(r, mp.mass, mp.inertia, 0, x - xlo, y - ylo);
     }
+    if (problems == 0 && s.size() == 0) bad.error(req.bedFile, "expected at least one particle line 'id x y radius' (m)");
+    if (problems > 20) bad.error(req.bedFile, "and " + std::to_string(problems - 20) + " more problems");
+    if (bad.hasErrors()) throw InputError(bad);
   } else {
     // W from N so that the settled bed has height/width 0.36 at packing fraction 0.82.
     const double d2 = (3.3e-3 * 3.3e-3 * 3.3e-3 - 2.7e-3 * 2.7e-3 * 2.7e-3) / (3 * 0.6e-3);

@@ -2,6 +2,7 @@
 #include "bulkshift/core/step.hpp"
 
 #include <algorithm>
+#include <vector>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -205,11 +206,14 @@ void rebuildLists(const Model& m, State& s, Workspace& ws, const std::vector<std
     auto& LJ = lj[tid];
     auto& WI = wi[tid];
     auto& WS = wseg[tid];
-    std::uint32_t buf[512];
+    // The candidates of one particle (a vector: a wide size ratio can give a large disc many
+    // hundred neighbours, which a fixed buffer of 512 once dropped without a word).
+    std::vector<std::uint32_t> buf;
+    buf.reserve(512);
     for (std::size_t a = lo; a < hi; ++a) {
       const double xa = s.x[a], ya = s.y[a], ra = s.radius[a];
       const int cx = static_cast<int>(ws.cellOf[a] % ws.nx), cy = static_cast<int>(ws.cellOf[a] / ws.nx);
-      int nb = 0;
+      buf.clear();
       for (int dy = -1; dy <= 1; ++dy) {
         const int yy = cy + dy;
         if (yy < 0 || yy >= ws.ny) continue;
@@ -222,14 +226,14 @@ void rebuildLists(const Model& m, State& s, Workspace& ws, const std::vector<std
             if (b <= a) continue;
             const double ddx = xa - s.x[b], ddy = ya - s.y[b];
             const double cut = ra + s.radius[b] + skin;
-            if (ddx * ddx + ddy * ddy < cut * cut && nb < 512) buf[nb++] = b;
+            if (ddx * ddx + ddy * ddy < cut * cut) buf.push_back(b);
           }
         }
       }
-      std::sort(buf, buf + nb);  // canonical order: (i, j) ascending
-      for (int q = 0; q < nb; ++q) {
+      std::sort(buf.begin(), buf.end());  // canonical order: (i, j) ascending
+      for (const std::uint32_t b : buf) {
         LI.push_back(static_cast<std::uint32_t>(a));
-        LJ.push_back(buf[q]);
+        LJ.push_back(b);
       }
       for (std::size_t k = 0; k < nseg; ++k) {
         const double reach = ra + skin;

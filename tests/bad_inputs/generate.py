@@ -209,6 +209,14 @@ j("condition/unknown_vessel_hold.json", condition(lambda c: c["holds"][0].__seti
 j("condition/nan_string_kg.json", condition(lambda c: c["loading"]["masses"][1].__setitem__("kg_m", "NaN")))
 j("condition/bad_date.json", condition(lambda c: c.__setitem__("date", "2025-13-45")))
 
+# ---- bench bed (bench --bed FILE): "[box] xlo xhi ylo yhi", then "id x y radius" -------
+bed_head = "0 0.1 0 0.1\n1 0.01 0.01 0.0015\n"
+w("bench/duplicate_centre.txt", bed_head + "2 0.02 0.01 0.0015\n3 0.01 0.01 0.0015\n")
+w("bench/garbage_line.txt", bed_head + "2 0.02 oops 0.0015\n")
+w("bench/negative_radius.txt", bed_head + "2 0.02 0.01 -0.0015\n")
+w("bench/outside_box.txt", bed_head + "2 0.2 0.01 0.0015\n")
+w("bench/no_particles.txt", "0 0.1 0 0.1\n\n# nothing\n")
+
 # ---- rule catalogue (rules list --catalogue DIR) --------------------------------------
 CAT = os.path.join(HERE, "..", "..", "rules", "catalogue")
 def catalogue(name, rule_text=None, manifest=None, facts=None):

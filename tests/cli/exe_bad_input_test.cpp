@@ -127,6 +127,12 @@ const std::vector<BadInput> kCatalogue = {
   {"vessel/hold_outside_hull.json",       {"hydrostatics", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /holds/0/points_m/0: expected a hold inside the hull's breadth [-0.17, 0.17] m and above its keel (y >= 0 m), got [1.0,1.0]"},
   {"vessel/huge_exponent_mass.json",      {"hydrostatics", "{IN}", "--out", "{OUT}"}, 2, "{IN}: invalid JSON at line 1, column 166: number overflow parsing '1e999'"},
   {"vessel/deep_nesting.json",            {"hydrostatics", "{IN}", "--out", "{OUT}"}, 2, "{IN}: invalid JSON at line 1, column 266: nested deeper than 256 arrays or objects"},
+  // ---- bench beds: bulkshift bench --bed FILE ----------------------------------------------
+  {"bench/duplicate_centre.txt",          {"bench", "--bed", "{IN}", "--steps", "1"}, 2, "{IN}: line 4: expected a centre of its own, got line 2's (0.01, 0.01)"},
+  {"bench/garbage_line.txt",              {"bench", "--bed", "{IN}", "--steps", "1"}, 2, "{IN}: line 3: expected 'id x y radius' (m), got \"2 0.02 oops 0.0015\""},
+  {"bench/negative_radius.txt",           {"bench", "--bed", "{IN}", "--steps", "1"}, 2, "{IN}: line 3: expected a radius > 0 (m), got -0.0015"},
+  {"bench/outside_box.txt",               {"bench", "--bed", "{IN}", "--steps", "1"}, 2, "{IN}: line 3: expected a centre inside the box (xlo < x < xhi, y > ylo), got (0.2, 0.01)"},
+  {"bench/no_particles.txt",              {"bench", "--bed", "{IN}", "--steps", "1"}, 2, "{IN}: expected at least one particle line 'id x y radius' (m)"},
   // ---- roll cases: bulkshift roll FILE --out DIR (vessel.json beside them) ---------------
   {"roll/missing_vessel_file.json",       {"roll", "{IN}", "--out", "{OUT}"}, 2, "/no-such-vessel.json: cannot open: No such file or directory"},
   {"roll/negative_omega.json",            {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /wave/omega_rad_per_s: expected a number > 0, got -4.0"},
@@ -207,7 +213,7 @@ TEST_F(BadInputs, CatalogueHoldsAtLeastFortyInputsOverEveryReader) {
   // Every file of tests/bad_inputs is in the table (or is a helper: the vessel of the roll
   // cases, the valid base of the --set entries, the checkpoints of the core test).
   for (const auto& e : fs::recursive_directory_iterator(kInputs)) {
-    if (!e.is_regular_file() || e.path().extension() != ".json") continue;
+    if (!e.is_regular_file() || (e.path().extension() != ".json" && e.path().extension() != ".txt")) continue;
     const std::string rel = fs::relative(e.path(), kInputs).string();
     if (rel.rfind("rules/", 0) == 0 || rel == "roll/vessel.json") continue;
     bool found = false;

@@ -117,6 +117,36 @@ TEST(Neighbours, VerletListFindsEveryContact) {
   }
 }
 
+// A wide size ratio: one disc of 40 mm touched by a ring of 612 discs of 0.2 mm (spaced 2.05
+// radii apart, each overlapping the large one by a tenth of its radius). The large disc has
+// more than 512 neighbours, which a fixed buffer of the list build once dropped without a
+// word (512 contacts found of 612); every one must be found.
+TEST(Neighbours, ALargeDiscWithMoreThan512NeighboursKeepsThemAll) {
+  WorldSpec w = defaultWorldSpec();
+  w.container = makeBox(0.2, 0.2, true);
+  w.container.wallMaterial = 1;
+  w.particles.size.dMin = 2e-4;
+  w.particles.size.dMax = 0.04;
+  auto m = compile(w);
+  auto ws = makeWorkspace(*m);
+  State s;
+  const double R = 0.02, r = 1e-4, cx = 0.1, cy = 0.1;
+  const MassProps big = m->massOf(R, 0), small = m->massOf(r, 0);
+  s.addParticle(R, big.mass, big.inertia, 0, cx, cy);
+  const int ring = static_cast<int>(2.0 * kPi * (R + 0.9 * r) / (2.05 * r));
+  ASSERT_GT(ring, 600);
+  for (int k = 0; k < ring; ++k) {
+    const double a = 2.0 * kPi * k / ring;
+    s.addParticle(r, small.mass, small.inertia, 0, cx + (R + 0.9 * r) * std::cos(a), cy + (R + 0.9 * r) * std::sin(a));
+  }
+  StepInputs in;
+  in.gravity = {0.0, 0.0};
+  StepEvents ev;
+  step(*m, s, *ws, in, nullptr, &ev);
+  EXPECT_EQ(ev.contacts, static_cast<std::uint32_t>(ring));
+  EXPECT_EQ(ev.contacts, bruteForceContacts(s));
+}
+
 // The rebuild test is made in the container's frame (docs/architecture.md, stage 3). A hold
 // carried at constant velocity with its grains moving with it is, in its own frame, the
 // same bed at rest: no grain moves against its neighbours or the walls, so the list must
