@@ -829,11 +829,15 @@ void halfKick(const Model& m, State& s, Workspace& ws) {
 }
 
 void observe(const Model& m, const State& s, const Workspace& ws, StepEvents* ev) {
-  if (ws.maxOverlapRatio > 0.5) {
+  // Blown up: two discs overlapping by half a diameter, or a disc half its radius into a wall
+  // (a quarter of its diameter: a wall overlap can never reach a half, as the centre is then
+  // on the wall and the contact is lost, the disc free to pass through).
+  const bool againstWall = ws.maxOverlapJ == ~0u;
+  if (ws.maxOverlapRatio > (againstWall ? 0.25 : 0.5)) {
     std::ostringstream o;
     o << "the run blew up at step " << s.stepIndex << " (t = " << s.time << " s): overlap of "
       << 100.0 * ws.maxOverlapRatio << " % of a diameter at " << particleName(s, ws.maxOverlapI)
-      << (ws.maxOverlapJ == ~0u ? std::string(" against a wall") : " and " + particleName(s, ws.maxOverlapJ))
+      << (againstWall ? std::string(" against a wall") : " and " + particleName(s, ws.maxOverlapJ))
       << "; the time step " << m.dt << " s is probably too large for the contact stiffness";
     throw RunError(o.str());
   }

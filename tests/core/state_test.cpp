@@ -185,10 +185,12 @@ TEST(Neighbours, AHoldCarriedWithItsGrainsKeepsItsList) {
   EXPECT_LE(rebuildCount(*ws) - before, 3u);
 }
 
-// Which pairs are listed never changes a result: a hold rolling 0.4 rad at 4.4 rad/s under
-// gravity (its bed flows), with the list rebuilt only when the test asks, ends bit-identical
-// to the same run with the list rebuilt before every step (a contact the test let slip
-// would differ).
+// Which pairs are listed never changes a result: a hold rolling 0.4 rad at 40 rad/s from
+// upright under gravity (its bed is thrown about), with the list rebuilt only when the test
+// asks, ends bit-identical to the same run with the list rebuilt before every step (a
+// contact the test let slip would differ). The roll's clock starts with the run: before
+// 2026-12-24 it ran from the pour's end (t = 0.375 s), so the walls jumped to 0.4 rad in the
+// first step, through the grains, which the wall blow-up check now refuses.
 TEST(Neighbours, ARollingHoldGivesTheBitsOfRebuildingEveryStep) {
   auto m = compile(smallWorld());
   const State& start = smallBed();
@@ -197,9 +199,9 @@ TEST(Neighbours, ARollingHoldGivesTheBitsOfRebuildingEveryStep) {
     auto w2 = makeWorkspace(*m);
     StepInputs in;
     in.pose = s.container;
-    const double amp = 0.4, om = 4.4;
-    for (int k = 0; k < 2000; ++k) {
-      const double t = s.time + m->dt;
+    const double amp = 0.4, om = 40.0;
+    for (int k = 0; k < 8000; ++k) {
+      const double t = s.time - start.time + m->dt;
       in.pose.angle = amp * std::sin(om * t);
       in.pose.angularVelocity = amp * om * std::cos(om * t);
       if (everyStep) invalidate(*w2);
@@ -209,10 +211,10 @@ TEST(Neighbours, ARollingHoldGivesTheBitsOfRebuildingEveryStep) {
   };
   const auto lazy = run(false), every = run(true);
   EXPECT_EQ(lazy.first, every.first);
-  EXPECT_GE(every.second, 2000u);
-  // Not vacuous: the lazy run skipped rebuilds (the bed flows here, so it still rebuilds
-  // often: about half the steps).
+  EXPECT_GE(every.second, 8000u);
+  // Not vacuous: the lazy run skipped rebuilds, and still rebuilt (the bed moves).
   EXPECT_LT(lazy.second, every.second * 3 / 4) << lazy.second << " of " << every.second;
+  EXPECT_GT(lazy.second, 10u) << "the bed must move against itself for the test to mean anything";
 }
 
 TEST(State, RemoveParticlesKeepsHistoryOfTheRest) {
@@ -292,6 +294,36 @@ TEST(Step, BlowUpNamesTheStepAndParticle) {
     EXPECT_NE(msg.find("step"), std::string::npos);
     EXPECT_NE(msg.find("particle id"), std::string::npos) << msg;
   }
+}
+
+// A disc driven into the floor far faster than its contacts can stop it, below the speed
+// guard (a quarter of the smallest diameter per step): the wall contact must not let it
+// through silently. Its overlap relative to a diameter can never reach the pairs' 0.5 (the
+// centre is then on the wall and the contact is lost), so the wall limit is 0.25, half the
+// radius; before 2026-12-24 the check never fired for walls and the disc ended below the
+// floor with no error. The speed is 60 % of the guard's.
+TEST(Step, ADiscDrivenThroughAWallIsABlowUpNotAPassage) {
+  WorldSpec w = smallWorld();
+  auto m = compile(w);
+  auto ws = makeWorkspace(*m);
+  State s;
+  const double r = 1.5e-3;
+  const MassProps mp = m->massOf(r, 0);
+  s.addParticle(r, mp.mass, mp.inertia, 0, 0.03, 0.01);
+  const double guard = 0.25 * m->dMin / m->dt;
+  s.vy[0] = -0.6 * guard;
+  StepInputs in;
+  in.gravity = {0.0, 0.0};
+  bool threw = false;
+  try {
+    for (int k = 0; k < 20000 && s.y[0] > -0.01; ++k) step(*m, s, *ws, in);
+  } catch (const RunError& e) {
+    threw = true;
+    EXPECT_NE(std::string(e.what()).find("against a wall"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(threw) << "the disc went through the floor without an error: y = " << s.y[0] << " m, vy = " << s.vy[0]
+                     << " m/s (guard " << guard << " m/s)";
+  EXPECT_GT(s.y[0], 0.0);
 }
 
 TEST(Packing, PourToTheRimOfAnOpenBoxSettles) {
