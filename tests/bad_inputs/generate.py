@@ -177,8 +177,11 @@ j("roll/particles_larger_than_hold.json",
 j("roll/time_step_above_stability.json", roll(cargo={"mode": "granular"}, solver={"time_step_s": 0.05}))
 j("roll/unknown_hold.json", roll(hold="no such hold"))
 j("roll/sample_interval_tiny.json", roll(roll={"duration_s": 50, "sample_interval_s": 1e-9}))
+j("roll/time_step_tiny.json", roll(roll={"duration_s": 50.0, "time_step_s": 1e-15}))
 j("roll/critical_duration_1e12.json",
   roll(roll={"duration_s": 1.0}, margins={"critical_amplitude": {"enabled": True, "duration_s": 1e12}}))
+j("roll/critical_duration_many_samples.json",
+  roll(roll={"duration_s": 1.0, "sample_interval_s": 0.001}, margins={"critical_amplitude": {"enabled": True, "duration_s": 1e5}}))
 w("roll/deep_nesting.json", '{"wave": ' + "{" * 300 + "}" * 300 + "}\n")
 j("roll/granular_fill_mass_huge.json", roll(cargo={"mode": "granular"}, fill={"mass_kg": 1e9}))
 

@@ -136,8 +136,10 @@ const std::vector<BadInput> kCatalogue = {
   // ---- roll cases: bulkshift roll FILE --out DIR (vessel.json beside them) ---------------
   {"roll/missing_vessel_file.json",       {"roll", "{IN}", "--out", "{OUT}"}, 2, "/no-such-vessel.json: cannot open: No such file or directory"},
   {"roll/negative_omega.json",            {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /wave/omega_rad_per_s: expected a number > 0, got -4.0"},
-  {"roll/duration_1e12.json",             {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /roll/duration_s: expected at most 1e7 samples (duration_s / sample_interval_s; 1e+12 s / 0.01 s), got 1000000000000.0"},
-  {"roll/critical_duration_1e12.json",    {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /margins/critical_amplitude/duration_s: expected at most 1e7 samples (duration_s / roll.sample_interval_s; 1e+12 s / 0.01 s), got 1000000000000.0"},
+  {"roll/duration_1e12.json",             {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /roll/duration_s: expected a number in (0, 100000], got 1000000000000.0"},
+  {"roll/time_step_tiny.json",            {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /roll/time_step_s: expected at most 1e9 steps (duration_s / time_step_s; 50 s / 1e-15 s), got 1e-15"},
+  {"roll/critical_duration_1e12.json",    {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /margins/critical_amplitude/duration_s: expected a number in (0, 100000], got 1000000000000.0"},
+  {"roll/critical_duration_many_samples.json", {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /margins/critical_amplitude/duration_s: expected at most 1e7 samples (duration_s / roll.sample_interval_s; 100000 s / 0.001 s), got 100000.0"},
   {"roll/sample_interval_tiny.json",      {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /roll/duration_s: expected at most 1e7 samples"},
   {"roll/sample_interval_zero.json",      {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /roll/sample_interval_s: expected a number > 0, got 0"},
   {"roll/flow_shift_negative.json",       {"roll", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /roll/flow_shift_diameters: expected a number > 0, got -0.1"},

@@ -106,6 +106,24 @@ TEST(RollLinear, FreeDecayPeriod) {
   EXPECT_LT(s.energyResidualFraction, 1e-5);
 }
 
+// A sample interval longer than the run samples the run once at each end, the same run as a
+// plain one (its end state): 1e30 s used to overflow the conversion to a step count (UB).
+TEST(RollLinear, ASampleIntervalLongerThanTheRunKeepsItsEnds) {
+  const Barge b;
+  RollRunSettings set;
+  set.duration = 2.0;
+  set.phi0 = 1.0 * kDegToRad;
+  set.sampleInterval = 0.001;
+  NullProgress np;
+  const RollSeries fine = simulateRoll(b.hull, Excitation{}, b.cargo, nullptr, set, np, CancelToken{}, kG);
+  set.sampleInterval = 1e30;
+  const RollSeries coarse = simulateRoll(b.hull, Excitation{}, b.cargo, nullptr, set, np, CancelToken{}, kG);
+  ASSERT_GE(coarse.samples.size(), 1u);
+  ASSERT_LE(coarse.samples.size(), 2u);
+  EXPECT_EQ(coarse.samples.front().phi, fine.samples.front().phi);
+  EXPECT_EQ(coarse.steps, fine.steps);
+}
+
 TEST(RollLinear, LogarithmicDecrementFromB1) {
   Barge b;
   const double zeta = 0.02;

@@ -33,6 +33,10 @@ constexpr const char* kRollSchema = "bulkshift.roll/1";
 // The most samples one run's history may keep (roll.duration_s and each critical-amplitude
 // run's duration_s, over roll.sample_interval_s): beyond it the history would exhaust the memory.
 constexpr double kMaxSamples = 1e7;
+// The most steps of a given roll.time_step_s in one run (a frozen roll's step costs about a
+// microsecond: 1e9 is a quarter of an hour).
+constexpr double kMaxSteps = 1e9;
+constexpr double kMaxDuration = 1e5;  // s, one run
 
 bool degrees(ObjectReader& r, std::string_view key, double& rad, const Range& range) {
   double d = rad / kDegToRad;
@@ -95,7 +99,8 @@ void readRoll(const Reporter& rep, const json* node, RollRequest& q) {
     r.reject("limit_deg", "limit is not \"angle\"");
   }
   readCoefficients(r, q.coefficients);
-  r.number("duration_s", q.run.duration, Range::gt(0));
+  // At most 1e5 s (28 h of roll; a Fig. 5 case is 50 s): beyond, a run takes weeks at any step.
+  r.number("duration_s", q.run.duration, Range::between(0, false, kMaxDuration, true));
   r.number("time_step_s", q.run.timeStep, Range::ge(0));
   if (r.has("fill_step")) {
     ObjectReader f(rep, r.get("fill_step"), std::string(r.pointer("fill_step")), {"impact_speed_m_s", "contact_time_fraction"},
@@ -126,6 +131,12 @@ void readRoll(const Reporter& rep, const json* node, RollRequest& q) {
                      detail::formatNumber(q.run.sampleInterval) + " s)",
                  r.get(key));
   }
+  // A given step (frozen cargo; a granular roll takes the DEM's): a run of days is refused.
+  if (q.run.timeStep > 0.0 && q.run.duration / q.run.timeStep > kMaxSteps)
+    rep.expected(r.pointer("time_step_s"),
+                 "at most 1e9 steps (duration_s / time_step_s; " + detail::formatNumber(q.run.duration) + " s / " +
+                     detail::formatNumber(q.run.timeStep) + " s)",
+                 r.get("time_step_s"));
   r.number("steady_periods", q.steady.periods, Range::gt(0));
   r.number("flow_shift_diameters", q.flowShiftDiameters, Range::gt(0));
   r.boolean("stop_at_capsize", q.run.stopAtCapsize);
@@ -176,12 +187,17 @@ void readMargins(const Reporter& rep, const json* node, RollRequest& q) {
     rep.expected(c.pointer("a_max_m"), "a number > a_min_m (" + detail::formatNumber(s.aMin) + ")", c.get("a_max_m"));
   c.integer("scan_points", s.scanPoints, 2, 1000);
   c.number("tolerance_m", s.tolerance, Range::gt(0));
-  c.number("duration_s", s.duration, Range::gt(0));
+  c.number("duration_s", s.duration, Range::between(0, false, kMaxDuration, true));
   // Each bisection run keeps its history too (roll.sample_interval_s, read before).
   if (s.duration / q.run.sampleInterval > kMaxSamples)
     rep.expected(c.pointer("duration_s"),
                  "at most 1e7 samples (duration_s / roll.sample_interval_s; " + detail::formatNumber(s.duration) + " s / " +
                      detail::formatNumber(q.run.sampleInterval) + " s)",
+                 c.get("duration_s"));
+  if (q.run.timeStep > 0.0 && s.duration / q.run.timeStep > kMaxSteps)
+    rep.expected(c.pointer("duration_s"),
+                 "at most 1e9 steps (duration_s / roll.time_step_s; " + detail::formatNumber(s.duration) + " s / " +
+                     detail::formatNumber(q.run.timeStep) + " s)",
                  c.get("duration_s"));
   if (const json* v = c.get("phases_deg")) {
     std::vector<double> ph;

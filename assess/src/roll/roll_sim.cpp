@@ -401,7 +401,9 @@ RollSeries simulateRoll(const HullRoll& hull, const Excitation& wave, const Rigi
   if (!resuming) record();
   if (observer) observeFrame();
   const std::uint64_t nSteps = static_cast<std::uint64_t>(std::ceil(set.duration / dt - 1e-9));
-  const std::uint64_t sampleEvery = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(set.sampleInterval / dt)));
+  // At most the whole run (an interval of 1e30 s would overflow the conversion).
+  const std::uint64_t sampleEvery = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(std::min(set.sampleInterval / dt, static_cast<double>(nSteps) + 1.0))));
   // Periodic checkpoints: due by the wall clock, taken at a progress check.
   const bool autosave = set.autosave && set.autosaveInterval > 0.0;
   detail::WallInterval save(autosave ? set.autosaveInterval : 0.0);
