@@ -18,6 +18,7 @@
 #include "bulkshift/core/container.hpp"
 #include "bulkshift/core/contact_laws.hpp"
 #include "json_util.hpp"
+#include "resume_io.hpp"
 #include "num_text.hpp"
 
 namespace bulkshift::assess {
@@ -1071,13 +1072,8 @@ void applySets(nlohmann::json& doc, const std::vector<std::string>& sets, const 
 
 std::string namedFilesDigest(const nlohmann::json& doc, const std::string& baseDir, const std::vector<std::string>& keys) {
   if (!doc.is_object()) return "";
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
-  auto fold = [&h](const std::string& bytes) {
-    for (const unsigned char ch : bytes) {
-      h ^= ch;
-      h *= 1099511628211ULL;
-    }
-  };
+  std::uint64_t h = resume::fnv(nullptr, 0);  // FNV-1a 64, the checkpoints' hash
+  auto fold = [&h](const std::string& bytes) { h = resume::fnv(bytes.data(), bytes.size(), h); };
   bool any = false;
   for (const auto& k : keys) {
     const auto it = doc.find(k);
