@@ -432,5 +432,97 @@ TEST(AssessmentTables, ACurveShortOfTheCriteriaAnglesIsRefused) {
   EXPECT_NEAR(r.details.isCode.area0to40, v.details.isCode.area0to40, 0.01 * v.details.isCode.area0to40);
 }
 
+// Mirrored facts agree to round-off (1e-9 relative), except where a fact is the argument of a
+// maximum: golden-section search for the angle of max GZ compares GZ values that differ by
+// GZ''/2 w^2 at a bracket width w, so round-off of 1e-16 GZ decides the comparisons once w is
+// about 1e-8 rad (the sqrt of the round-off). That angle is held to 2e-6 deg (3.5e-8 rad).
+double mirrorTolerance(const std::string& name, double value) {
+  if (name == "gz.angle_of_max_gz_deg") return 2e-6;
+  return 1e-9 * std::max(1.0, std::fabs(value));
+}
+
+// The criteria are taken on the side the ship lists to. With G a distance t off the centreplane
+// the box's GZ toward the list is handGz(phi) - t cos(phi) (the lever of G shortened by its
+// offset), and away from it handGz(phi) + t cos(phi). The assessment used to take the positive
+// heel (-x immersing) whatever the list, so G to +x read the better side: its 0-30 deg area
+// came out 2 t sin 30 deg = 0.05 m rad too large at t = 0.05 m (a fifth of the area).
+// Now both lists give the list-side values (the hand integral within 1e-4 relative, as in the
+// IS Code test above) and the same facts as each other to round-off (mirrorTolerance: the mirrored
+// box clips the same polygon with its vertices in another order).
+TEST(AssessmentBox, TheCriteriaAreTakenOnTheSideTheShipListsTo) {
+  auto withTcg = [](double t) {
+    nlohmann::json j = boxCondition();
+    j["ship"]["vessel"]["hull_tcg_m"] = t;
+    return computeFacts(parseCondition(j, "box.json", ""));
+  };
+  constexpr double t = 0.05;
+  const AssessmentResult plus = withTcg(t), minus = withTcg(-t), centred = withTcg(0.0);
+  auto listGz = [](double p) { return handGz(p) - t * std::cos(p); };
+  const double a30 = simpson(listGz, 0, 30 * kDeg), a40 = simpson(listGz, 0, 40 * kDeg);
+  auto rel = [](double a, double b) { return std::fabs(a - b) / std::fabs(b); };
+  for (const AssessmentResult* r : {&plus, &minus}) {
+    EXPECT_LT(rel(r->details.isCode.area0to30, a30), 1e-4) << r->details.isCode.area0to30 << " vs " << a30;
+    EXPECT_LT(rel(r->details.isCode.area0to40, a40), 1e-4) << r->details.isCode.area0to40 << " vs " << a40;
+  }
+  EXPECT_LT(plus.details.isCode.area0to30, centred.details.isCode.area0to30 - 0.9 * t * std::sin(30 * kDeg));
+  ASSERT_TRUE(plus.details.weather.found);
+  ASSERT_TRUE(minus.details.weather.found);
+  for (const auto& [name, v] : minus.facts.ship) {
+    if (!std::holds_alternative<double>(v.value)) continue;
+    ASSERT_EQ(plus.facts.ship.count(name), 1u) << name;
+    const double a = std::get<double>(plus.facts.ship.at(name).value), b = std::get<double>(v.value);
+    EXPECT_NEAR(a, b, mirrorTolerance(name, b)) << name;
+  }
+  bool noted = false;
+  for (const auto& n : plus.details.notes) noted = noted || n.find("G lies 0.0500 m to +x: the criteria are taken for a heel to +x") == 0;
+  EXPECT_TRUE(noted);
+}
+
+// A condition and its mirror image are the same ship: every fact (IS Code, weather, grain,
+// flooding angle, hold facts) comes out the same to round-off (mirrorTolerance). Here nothing is symmetric:
+// a trapezoidal grain hold off to +x, a vent at +x above the deck (the flooding angle), the
+// hull's G off the centreplane and a mass item to -x. Before the criteria followed the list, the
+// condition with G to +x was read on its better side (and its vent, grain shift and GZ with it).
+TEST(AssessmentCondition, AConditionAndItsMirrorImageGiveTheSameFacts) {
+  auto mirrorX = [](nlohmann::json pts) {
+    nlohmann::json m = nlohmann::json::array();
+    for (auto it = pts.rbegin(); it != pts.rend(); ++it) m.push_back({-(*it)[0].get<double>(), (*it)[1]});
+    return m;
+  };
+  nlohmann::json j = boxCondition();
+  j["ship"]["vessel"]["hull_tcg_m"] = 0.08;
+  j["ship"]["vessel"]["downflooding_points"] = nlohmann::json::parse(R"([{"name": "vent", "point_m": [8, 14]}])");
+  j["holds"] = nlohmann::json::parse(R"([{"name": "h", "section_m": [[1,1],[9,1],[9,9],[3,9]], "length_m": 30,
+      "compartment": "partly_filled", "fill": {"height_m": 5}, "cargo": {"bcsn": "WHEAT", "group": "C", "grain": true,
+      "cohesive": false, "bulk_density_t_per_m3": 0.78, "angle_of_repose_deg": 25, "aor_method": "tilting_box"}}])");
+  j["loading"] = nlohmann::json::parse(R"({"include_hull_mass": true, "masses": [{"name": "ballast", "mass_t": 300,
+      "kg_m": 2, "tcg_m": -1}]})");
+  nlohmann::json m = j;
+  m["ship"]["vessel"]["hull_tcg_m"] = -0.08;
+  m["ship"]["vessel"]["downflooding_points"][0]["point_m"] = {-8, 14};
+  m["holds"][0]["section_m"] = mirrorX(j["holds"][0]["section_m"]);
+  m["loading"]["masses"][0]["tcg_m"] = 1;
+  const AssessmentResult a = computeFacts(parseCondition(j, "c.json", ""));
+  const AssessmentResult b = computeFacts(parseCondition(m, "m.json", ""));
+  // The condition lists to +x (the hold and the hull's G outweigh the ballast): check it does.
+  bool plusX = false;
+  for (const auto& n : a.details.notes) plusX = plusX || n.find("m to +x: the criteria are taken for a heel to +x") != std::string::npos;
+  ASSERT_TRUE(plusX);
+  for (const char* name : {"ship.flooding_angle_deg", "grain.lambda0_m", "grain.heel_deg", "weather.area_a_m_rad"})
+    ASSERT_EQ(a.facts.ship.count(name), 1u) << name;
+  auto same = [](const std::map<std::string, rules::FactValue>& x, const std::map<std::string, rules::FactValue>& y) {
+    EXPECT_EQ(x.size(), y.size());
+    for (const auto& [name, v] : x) {
+      ASSERT_EQ(y.count(name), 1u) << name;
+      if (!std::holds_alternative<double>(v.value)) continue;
+      const double p = std::get<double>(v.value), q = std::get<double>(y.at(name).value);
+      EXPECT_NEAR(p, q, mirrorTolerance(name, q)) << name;
+    }
+  };
+  same(a.facts.ship, b.facts.ship);
+  ASSERT_EQ(a.facts.holds.size(), b.facts.holds.size());
+  for (std::size_t i = 0; i < a.facts.holds.size(); ++i) same(a.facts.holds[i].facts, b.facts.holds[i].facts);
+}
+
 }  // namespace
 }  // namespace bulkshift::assess

@@ -117,7 +117,10 @@ AssessmentResult computeFacts(const LoadingCondition& c, const std::string& cata
   d.kgFluid = d.kgSolid + fsc;
   d.gmFluid = d.gmSolid - fsc;
 
-  // The GZ curve at the fluid KG.
+  // The GZ curve at the fluid KG, on the side the ship lists to.
+  const double tcgZero = ship.vessel ? 1e-9 * ship.vessel->hull.beam : 0.0;  // m: G on the centreplane
+  const bool listsToPlusX = !ship.tables && tcg > tcgZero;
+  Vessel mirror;  // the ship mirrored, when it lists to +x
   StabilityCurve curve;
   curve.gm0 = d.gmFluid;
   if (ship.tables) {
@@ -134,15 +137,28 @@ AssessmentResult computeFacts(const LoadingCondition& c, const std::string& cata
     curve.floodingAngle = ship.floodingAngle;
     for (const auto& p : pts) d.curve.emplace_back(p.first, curve.gz(p.first));
   } else {
-    const Vessel& v = *ship.vessel;
+    // The side the ship lists to (docs/loading-condition.md, "The heel side"): a positive heel
+    // immerses -x, so with G to +x the criteria are taken on the mirrored ship, whose positive
+    // heel is the vessel's heel to +x (its downflooding points and holds mirrored with it).
+    if (listsToPlusX) {
+      mirror = mirroredVessel(*ship.vessel);
+      d.notes.push_back("G lies " + fmt(tcg, "%.4f") +
+                        " m to +x: the criteria are taken for a heel to +x, the side the ship lists to (the ship "
+                        "mirrored; angles are heels to +x)");
+    } else if (tcg < 0.0 && std::fabs(tcg) > tcgZero) {
+      d.notes.push_back("G lies " + fmt(-tcg, "%.4f") +
+                        " m to -x: the criteria are taken for a heel to -x, the side the ship lists to");
+    }
+    const Vessel& v = listsToPlusX ? mirror : *ship.vessel;
+    const double sideTcg = listsToPlusX ? -tcg : tcg;
     GzOptions o;
     o.maxHeel = 90.0 * kDeg;
     o.step = 1.0 * kDeg;
-    o.tcg = tcg;
+    o.tcg = sideTcg;
     const GzCurve gc = gzCurve(v, d.displacement, d.kgFluid, o);
     const double disp = d.displacement;
-    const Vec2 gpt(tcg, d.kgFluid);
-    const Vessel* vp = &*ship.vessel;
+    const Vec2 gpt(sideTcg, d.kgFluid);
+    const Vessel* vp = &v;
     curve.gz = [vp, disp, gpt](double p) { return gzAt(*vp, p, RollAxis::FreeFloating, disp, gpt); };
     curve.maxHeel = o.maxHeel;
     curve.deckEdgeImmersion = gc.freeFloating.deckEdgeImmersion.value_or(90.0 * kDeg);
@@ -203,7 +219,8 @@ AssessmentResult computeFacts(const LoadingCondition& c, const std::string& cata
     } else {
       const bool partly = h.compartment == Compartment::PartlyFilled;
       const double angle = (partly ? 25.0 : 15.0) * kDeg;
-      vh = surfaceShiftVhm(h.section, h.length, d.fills[i].height, angle);
+      // The cargo shifts to the side the criteria heel to (-x; +x on a ship that lists to +x).
+      vh = surfaceShiftVhm(listsToPlusX ? mirroredPolygon(h.section) : h.section, h.length, d.fills[i].height, angle);
       const double factor = partly ? 1.12 : 1.06;
       vh.vhm *= factor;
       double xMin = 0.0, xMax = 0.0;

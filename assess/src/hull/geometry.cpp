@@ -294,4 +294,25 @@ ImmersedSection immersedSection(const HullSection& hull, double draft, double ph
   return detail::clipBelow(hull.polygon, phi, rise + draft * std::cos(phi), draft);
 }
 
+std::vector<Vec2> mirroredPolygon(const std::vector<Vec2>& polygon) {
+  std::vector<Vec2> m;
+  m.reserve(polygon.size());
+  for (auto it = polygon.rbegin(); it != polygon.rend(); ++it) m.emplace_back(-it->x(), it->y());
+  return m;
+}
+
+Vessel mirroredVessel(const Vessel& v) {
+  Vessel m = v;
+  auto flip = [](std::vector<Vec2>& pts) {
+    for (auto& p : pts) p.x() = -p.x();
+  };
+  m.hull.polygon = mirroredPolygon(v.hull.polygon);
+  flip(m.hull.deckEdgePoints);
+  flip(m.hull.bilgePoints);
+  for (auto& h : m.holds) h.polygon = mirroredPolygon(h.polygon);
+  for (auto& d : m.downflooding) d.point.x() = -d.point.x();
+  m.hullCentreOfGravity.x() = -v.hullCentreOfGravity.x();
+  return m;
+}
+
 }  // namespace bulkshift::assess

@@ -119,6 +119,16 @@ Vessel parseVessel(const nlohmann::json& doc, const std::string& file);
 /// core::InputError.
 Vessel loadVessel(const std::string& path, const std::vector<std::string>& sets = {});
 
+/// A polygon mirrored in the centreplane (x -> -x), its order reversed so that a
+/// counter-clockwise polygon stays counter-clockwise.
+std::vector<Vec2> mirroredPolygon(const std::vector<Vec2>& polygon);
+/// The vessel mirrored in its centreplane: the hull section and its deck-edge and bilge
+/// points, the holds, the downflooding points and the hull's TCG. A positive heel of the
+/// mirror is a negative heel of the vessel (the +x side immersing), so every positive-heel
+/// quantity of the mirror (GZ, critical angles, areas) is the vessel's to the other side
+/// (docs/loading-condition.md, "The heel side"). The JSON document is not mirrored.
+Vessel mirroredVessel(const Vessel& v);
+
 // ---- the immersed part of the section --------------------------------------------------
 
 /// The part of the hull below a waterline, for the hull heeled by phi about O = (0, draft)
