@@ -96,6 +96,7 @@ int runAssess(const po::variables_map& vm) {
   for (const auto f : req.formats) wantPdf = wantPdf || f == assess::ReportFormat::Pdf;
 #ifdef BULKSHIFT_HAVE_PDF
   std::erase(req.formats, assess::ReportFormat::Pdf);
+  req.callerWritesPdf = wantPdf;
 #else
   if (wantPdf)
     throw UsageError("--format pdf: PDF is not available in this build (it is rendered through Qt: configure with "
@@ -152,6 +153,7 @@ int runAssess(const po::variables_map& vm) {
   for (const auto& reason : rep.riskReasons) std::printf("  - %s\n", reason.c_str());
   std::printf("not checked: %zu items (see the report)\n", rep.notChecked.size());
   for (const auto& w : r.written) std::printf("wrote %s\n", w.c_str());
+  for (const auto& w : r.removed) std::printf("removed %s (an earlier run's; not asked for this time)\n", w.c_str());
   std::fflush(stdout);
   for (const auto& w : d.warnings) std::fprintf(stderr, "bulkshift: warning: %s\n", w.c_str());
   return rep.overall == rules::OverallVerdict::Fail ? 3 : kExitOk;

@@ -132,12 +132,19 @@ TEST(ExeAssess, UsageErrorsExitTwo) {
   EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
 }
 
+// --format json writes no HTML, and an earlier run's report.html in the same folder (which would
+// disagree with this run's report.json) is removed, with a line saying so.
 TEST(ExeAssess, JsonOnlyWritesNoHtml) {
   Sandbox s;
+  const Outcome first = s.run({"assess", kSource + "/examples/conditions/paper-barge.json", "--out", "o"});
+  EXPECT_EQ(first.code, 0) << first.err;
+  ASSERT_TRUE(fs::exists(s.dir() / "o" / "report.html"));
   const Outcome r = s.run({"assess", kSource + "/examples/conditions/paper-barge.json", "--out", "o", "--format", "json"});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(s.dir() / "o" / "report.json"));
   EXPECT_FALSE(fs::exists(s.dir() / "o" / "report.html"));
+  EXPECT_NE(r.out.find("report.html (an earlier run's; not asked for this time)"), std::string::npos) << r.out;
+  EXPECT_EQ(first.out.find("removed "), std::string::npos) << first.out;
   // Model scale: the IS Code does not apply (L = 2 m < 24 m).
   const nlohmann::json j = nlohmann::json::parse(slurp(s.dir() / "o" / "report.json"));
   for (const auto& f : j["findings"])

@@ -772,6 +772,19 @@ AssessmentResult runAssessment(const AssessmentRequest& req, ProgressSink& progr
     }
     rules::writeFileAtomic(out / "gz.svg", gzCriteriaSvg(d, curve));
     res.written.push_back((out / "gz.svg").string());
+    // An earlier run's report in a format not asked for this time would sit beside this one
+    // and disagree with it: it is removed, and the result says so.
+    const std::pair<ReportFormat, const char*> reports[] = {
+        {ReportFormat::Html, "report.html"}, {ReportFormat::Json, "report.json"}, {ReportFormat::Pdf, "report.pdf"}};
+    for (const auto& [f, name] : reports) {
+      std::error_code ec;
+      const bool asked = std::find(req.formats.begin(), req.formats.end(), f) != req.formats.end() ||
+                         (f == ReportFormat::Pdf && req.callerWritesPdf);
+      if (asked || !fs::exists(out / name, ec)) continue;
+      if (fs::remove(out / name, ec)) res.removed.push_back((out / name).string());
+      else d.warnings.push_back("an earlier run's " + (out / name).string() + " could not be removed (" + ec.message() +
+                                "): it is not this run's report");
+    }
   }
   progress.progress(1.0, "done");
   return res;

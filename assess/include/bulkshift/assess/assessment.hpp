@@ -26,6 +26,7 @@ struct AssessmentRequest {
   std::string toolVersion = "unknown";
   std::string date;                    ///< report date ("" : the condition's date, else "not stated")
   int threads = 0;                     ///< DEM threads for simulations (0: the cases')
+  bool callerWritesPdf = false;        ///< report.pdf is the caller's (rendered through Qt): not removed as stale
 };
 
 /// What the computation found besides the report (for the CLI summary and the tests).
@@ -53,6 +54,7 @@ struct AssessmentResult {
   rules::FactSheet facts;
   AssessmentDetails details;
   std::vector<std::string> written;    ///< files written
+  std::vector<std::string> removed;    ///< an earlier run's reports in formats not asked for, removed
 };
 
 /// The facts and details of a condition without simulations or rules (what the tests check).
