@@ -15,12 +15,17 @@ constexpr double kMinSpacingS = 0.1;  ///< the closest two kept samples are
 void TimeLeft::reset() {
   m_window.clear();
   m_started = false;
+  m_lastFraction = 0.0;
 }
 
 std::optional<double> TimeLeft::update(double fraction, double seconds) {
   if (!std::isfinite(fraction) || !std::isfinite(seconds)) return std::nullopt;
   fraction = std::clamp(fraction, 0.0, 1.0);
-  if (!m_started || fraction < m_window.back().fraction) {  // a new stage
+  // A new stage: the fraction went down since the last sample given (not only the last kept
+  // one: the window is thinned, and a drop to above an older kept sample is still a drop).
+  const bool down = m_started && fraction < m_lastFraction;
+  m_lastFraction = fraction;
+  if (!m_started || down) {
     m_window.clear();
     m_stageStart = seconds;
     m_started = true;

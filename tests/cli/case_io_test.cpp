@@ -704,6 +704,22 @@ TEST(TimeLeft, AFractionThatGoesDownBeginsANewStage) {
   EXPECT_FALSE(still.update(std::nan(""), 31.0).has_value());
 }
 
+// The drop is taken against the last sample given, not the last one kept: the window keeps
+// samples 0.1 s (and 1/1000 of the stage's age) apart. Here a ramp to 0.3 at t = 30 s, then
+// 0.30005 5 ms later (not kept: too close), then 0.30002: a drop, but to above every kept
+// sample. Before the fix that read as the old stage going on (an estimate at once, and later
+// one over the old stage's rate, about 140 s); now it begins a stage, timed from its own start.
+TEST(TimeLeft, ADropBelowTheLastSampleBeginsAStageEvenAboveTheLastKeptOne) {
+  bulkshift::assess::TimeLeft tl;
+  for (int k = 0; k <= 3000; ++k) (void)tl.update(0.0001 * k, 0.01 * k);
+  (void)tl.update(0.30005, 30.005);
+  EXPECT_FALSE(tl.update(0.30002, 30.006).has_value());
+  const auto left = tl.update(0.30012, 40.5);
+  ASSERT_TRUE(left.has_value());
+  const double expected = (1.0 - 0.30012) * (40.5 - 30.006) / (0.30012 - 0.30002);  // about 73 400 s
+  EXPECT_NEAR(*left, expected, 1e-6 * expected);
+}
+
 TEST(TimeLeft, Text) {
   using bulkshift::assess::timeLeftText;
   EXPECT_EQ(timeLeftText(40.2), "about 40 s left");

@@ -29,7 +29,7 @@ class NullProgress final : public ProgressSink {
 /// ends' progress displays. The rate is the fraction gained per second over the later half of
 /// the time since the stage began (at least the last 10 s), so that a jump at the start (a
 /// sweep's resumed cases, read back at once) fades out of the estimate. A fraction that goes
-/// down begins a new stage (a roll's fill, then its roll, each from 0): the samples before it
+/// down (below the last sample given) begins a new stage (a roll's fill, then its roll, each from 0): the samples before it
 /// are dropped. The estimate is good when the fraction is proportional to the work done, as
 /// the services' fractions are within a stage (a sweep weighs its granular cases by their
 /// duration, docs/roll.md, "Sweeps").
@@ -47,6 +47,7 @@ class TimeLeft {
   };
   std::deque<Sample> m_window;  ///< thinned: samples at least 0.1 s and 1/1000 of the stage's age apart
   double m_stageStart = 0.0;
+  double m_lastFraction = 0.0;  ///< the last sample's fraction, kept or not
   bool m_started = false;
 };
 
