@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -210,6 +212,54 @@ TEST(ExeSweepInterrupt, CheckpointOfAnotherCaseDocumentIsNotContinued) {
     const auto j = nlohmann::json::parse(exe::slurp(e.path() / "result.json"));
     EXPECT_NEAR(j["duration_s"].get<double>(), kCaseSeconds + 1.0, 0.01) << e.path();
   }
+}
+
+// A checkpoint whose envelope is whole (magic, version, kind, case fingerprint, checksum) but
+// whose contents the run refuses cost the whole sweep before 2026-12-24: the sweep's own check
+// reads only the envelope, so the case threw inside the run and the sweep stopped (exit 2).
+// Now that case runs again from its start, with a warning, and the sweep ends as the
+// uninterrupted one. The checkpoint is re-sealed here with its body's first field (the phase,
+// 0 or 1) set to 7 and the checksum made good.
+TEST(ExeSweepInterrupt, ACheckpointRefusedInsideTheRunCostsOnlyItsCase) {
+  exe::Sandbox s("sweep");
+  const fs::path& whole = wholeSweep();
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  const fs::path cut = s.dir() / "bad";
+  const exe::Outcome stopped =
+      sweeptest::runProgram(s.dir(), sweepArgs("bad"), [&] { return sweeptest::finishedCases(cut) >= 1; }, SIGINT);
+  ASSERT_EQ(stopped.code, 130) << stopped.err;
+  fs::path ck;
+  for (const auto& e : fs::directory_iterator(cut / "cases"))
+    if (fs::exists(e.path() / "resume.bin")) ck = e.path() / "resume.bin";
+  ASSERT_FALSE(ck.empty()) << "the signal fell between two cases: nothing to check";
+  std::string bytes = exe::slurp(ck);
+  // magic 16, version 4, kind (u64 length + "roll"), fingerprint 8, body size 8: the body at 48.
+  ASSERT_GT(bytes.size(), 64u);
+  ASSERT_EQ(bytes.substr(28, 4), "roll");
+  const std::uint64_t phase = 7;
+  std::memcpy(bytes.data() + 48, &phase, 8);
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64 of every byte but the last 8
+  for (std::size_t k = 0; k + 8 < bytes.size(); ++k) {
+    h ^= static_cast<unsigned char>(bytes[k]);
+    h *= 1099511628211ULL;
+  }
+  std::memcpy(bytes.data() + bytes.size() - 8, &h, 8);
+  {
+    std::ofstream f(ck, std::ios::binary | std::ios::trunc);
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  const int kept = sweeptest::finishedCases(cut);
+  const exe::Outcome again = sweeptest::runProgram(s.dir(), sweepArgs("bad"));
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.err.find("corrupt resume checkpoint (phase) (refused after its envelope checks passed): the checkpoint "
+                           "is removed and "),
+            std::string::npos)
+      << again.err;
+  EXPECT_NE(again.out.find("6 cases (" + std::to_string(6 - kept) + " run, " + std::to_string(kept) + " resumed)"),
+            std::string::npos)
+      << again.out;
+  EXPECT_EQ(again.out.find("continued from a checkpoint"), std::string::npos) << again.out;
+  sweeptest::expectSameSweep(whole, cut);
 }
 
 // `--tabulate` runs nothing and writes the table and plots of what is finished: with two of

@@ -552,7 +552,23 @@ SweepResult runSweep(const SweepRequest& req, ProgressSink& progress, const Canc
       }
       try {
         CaseProgress caseSink(shared, i);
-        (void)runRoll(requests[mine[i]], caseSink, cancel);
+        RollRequest& q = requests[mine[i]];
+        try {
+          (void)runRoll(q, caseSink, cancel);
+        } catch (const core::InputError& e) {
+          // A checkpoint whose envelope was whole (the check above) but whose contents the run
+          // refuses is one case's loss, not the sweep's: the case runs again from its start.
+          if (!r.continued) throw;
+          std::error_code ec;
+          fs::remove(q.resumeFrom, ec);
+          std::string why = e.what();
+          if (why.rfind("error: ", 0) == 0) why.erase(0, 7);
+          shared.warning(why + " (refused after its envelope checks passed): the checkpoint is removed and " + r.name +
+                         " runs from its start");
+          q.resumeFrom.clear();
+          r.continued = false;
+          (void)runRoll(q, caseSink, cancel);
+        }
         {
           std::lock_guard<std::mutex> l(errM);
           ++ranHere;
