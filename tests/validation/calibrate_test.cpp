@@ -22,6 +22,7 @@
 
 #include "bulkshift/assess/calibrate.hpp"
 #include "bulkshift/assess/case_io.hpp"
+#include "bulkshift/core/diagnostics.hpp"
 #include "bulkshift/core/vec.hpp"
 #include "tilt_series_util.hpp"
 
@@ -73,4 +74,82 @@ TEST(Calibrate, RecoversARollingResistance) {
   EXPECT_EQ(*check.repose.perSeed[0], *r.evaluations[r.best].repose.perSeed[0]);
   EXPECT_TRUE(std::filesystem::exists(dir / "calibration.json"));
   EXPECT_TRUE(std::filesystem::exists(dir / "final" / "result.json"));
+}
+
+// A material that never slides is not a match, however near max_angle the target lies. Its
+// residual is made up (max_angle - target + 1 deg, to steer the bracket), and before
+// 2026-12-24 that could fall within the tolerance: here the quick box tilted only to 5 deg
+// (the grains hold to about 30) against a target of 4.5 deg with a 2 deg tolerance gave a
+// residual of 1.5 deg, "converged", and a calibrated material with no angle of repose. Now
+// the search goes on (two evaluations here) and ends not converged, every evaluation with
+// no angle found.
+TEST(Calibrate, AMaterialThatNeverSlidesIsNeverConverged) {
+  assess::CalibrationRequest req;
+  req.tilt = assess::loadTiltCase(series::sourceDir() + "/examples/quick-tilt.json",
+                                  {"/tilt/seeds=1", "/solver/threads=2", "/tilt/max_angle_deg=5"});
+  req.measuredRepose = 4.5 * core::kDegToRad;
+  req.tolerance = 2.0 * core::kDegToRad;
+  req.vary = {{assess::CalibrationParameter::RollingFriction, 0.0, 0.5}};
+  req.maxEvaluations = 2;
+  assess::NullProgress p;
+  assess::CancelToken c;
+  const auto r = assess::runCalibration(req, p, c);
+  ASSERT_FALSE(r.evaluations.empty());
+  for (const auto& e : r.evaluations) EXPECT_EQ(e.repose.count, 0);
+  EXPECT_FALSE(r.converged) << r.status;
+}
+
+// A shipboard target is compared as its tilting-box value (+3 deg), which must lie below
+// max_angle: 48 deg shipboard is 51 deg in the box, above the default 50 deg, and is refused
+// before any tilt runs (before 2026-12-24 only the 48 was checked).
+TEST(Calibrate, AShipboardTargetAboveMaxAngleInTheBoxIsRefused) {
+  assess::CalibrationRequest req;
+  req.tilt = assess::loadTiltCase(series::sourceDir() + "/examples/quick-tilt.json", {});
+  req.measuredRepose = 48.0 * core::kDegToRad;
+  req.method = assess::ReposeMethod::Shipboard;
+  req.vary = {{assess::CalibrationParameter::RollingFriction, 0.0, 0.5}};
+  assess::NullProgress p;
+  assess::CancelToken c;
+  try {
+    (void)assess::runCalibration(req, p, c);
+    FAIL() << "accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--target-repose: expected an angle > 0 and < max_angle_deg (50 deg as its "
+                                         "tilting-box value, shipboard + 3 deg), got 48 deg (51 deg tilting-box)"),
+              std::string::npos)
+        << e.what();
+  }
+  req.measuredRepose = 46.0 * core::kDegToRad;  // 49 deg in the box: accepted (not run here)
+  req.maxEvaluations = 1;  // refused for another reason, after the target passed
+  try {
+    (void)assess::runCalibration(req, p, c);
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("--target-repose"), std::string::npos) << e.what();
+  }
+}
+
+// Two parameters: the finite-difference probes of the Jacobian stay within the bounds. With
+// friction bounded to 0.4-0.6 from the case's 0.5, the probe step (a quarter of the value,
+// 0.125) fits neither up nor down; before 2026-12-24 it went down anyway, to 0.375, and a
+// probe can become the calibrated result. Now it goes to the bound with more room (0.6: both
+// have 0.1, up first). Three evaluations: the start and one probe per parameter.
+TEST(Calibrate, TheJacobianProbesStayWithinTheBounds) {
+  assess::CalibrationRequest req;
+  req.tilt = assess::loadTiltCase(series::sourceDir() + "/examples/quick-tilt.json", {"/tilt/seeds=1", "/solver/threads=2"});
+  req.measuredRepose = 20.0 * core::kDegToRad;  // far from the box's ~34 deg: no evaluation converges
+  req.targetHeap = 15.0 * core::kDegToRad;
+  req.vary = {{assess::CalibrationParameter::Friction, 0.4, 0.6}, {assess::CalibrationParameter::RollingFriction, 0.0, 0.5}};
+  req.maxEvaluations = 3;
+  assess::NullProgress p;
+  assess::CancelToken c;
+  const auto r = assess::runCalibration(req, p, c);
+  ASSERT_EQ(r.evaluations.size(), 3u) << r.status;
+  for (const auto& e : r.evaluations) {
+    EXPECT_GE(e.values[0], 0.4);
+    EXPECT_LE(e.values[0], 0.6);
+    EXPECT_GE(e.values[1], 0.0);
+    EXPECT_LE(e.values[1], 0.5);
+  }
+  EXPECT_DOUBLE_EQ(r.evaluations[1].values[0], 0.6);
+  EXPECT_FALSE(r.converged);
 }

@@ -157,7 +157,13 @@ class Search {
     return r_.evaluations.back();
   }
 
-  bool good(const CalibrationEvaluation& e) const { return score(e) <= 1.0; }
+  /// Converged: within the tolerance of every target, each angle found in every seed. An
+  /// angle found in no seed is above max_angle: its made-up residual (above) steers the
+  /// bracket and is never a match, however near max_angle the target lies.
+  bool good(const CalibrationEvaluation& e) const {
+    if (e.repose.count == 0 || (req_.targetHeap && e.heap.count == 0)) return false;
+    return score(e) <= 1.0;
+  }
 
   // ---- one parameter: bracket, then Illinois false position ----
   void oneDimensional(double x0) {
@@ -243,10 +249,15 @@ class Search {
       const auto& v = req_.vary[i];
       double h = std::max(0.25 * std::fabs(x[i]), 0.1 * (v.hi - v.lo));
       bool ok = false;
+      double last = kNaN;
       for (int attempt = 0; attempt < 2 && !ok; ++attempt, h *= 2.0) {
         if (evaluationsLeft() <= 0) return fail("the evaluation budget ran out while estimating the Jacobian");
         auto xi = x;
-        xi[i] = x[i] + h <= v.hi ? x[i] + h : x[i] - h;
+        // Up by h, else down by h, else (h wider than the room on both sides) to the bound
+        // with more room: a probe is a candidate for the result, so it stays within the bounds.
+        xi[i] = x[i] + h <= v.hi ? x[i] + h : x[i] - h >= v.lo ? x[i] - h : v.hi - x[i] >= x[i] - v.lo ? v.hi : v.lo;
+        if (xi[i] == last || xi[i] == x[i]) break;  // the same probe again, or no room at all
+        last = xi[i];
         const auto& ei = evaluate(xi);
         const auto fi = residuals(ei);
         if (!std::isfinite(fi[0]) || !std::isfinite(fi[1])) return fail("an angle was found in only some seeds at " + label(xi));
@@ -324,9 +335,16 @@ class Search {
 void validate(const CalibrationRequest& r) {
   core::Diagnostics d;
   const double maxA = r.tilt.protocol.maxAngle;
-  if (!(r.measuredRepose > 0.0) || !(r.measuredRepose < maxA))
-    d.error("--target-repose", "expected an angle > 0 and < max_angle_deg (" + fmtNum(maxA * kRadToDeg) + " deg), got " +
-                                   fmtNum(r.measuredRepose * kRadToDeg) + " deg");
+  // The test's target: a shipboard value is compared as its tilting-box equivalent (+3 deg),
+  // which must lie below max_angle too.
+  const double boxTarget = r.measuredRepose + (r.method == ReposeMethod::Shipboard ? kShipboardOffset : 0.0);
+  if (!(r.measuredRepose > 0.0) || !(boxTarget < maxA))
+    d.error("--target-repose", "expected an angle > 0 and < max_angle_deg (" + fmtNum(maxA * kRadToDeg) + " deg" +
+                                   (r.method == ReposeMethod::Shipboard ? " as its tilting-box value, shipboard + 3 deg" : "") +
+                                   "), got " + fmtNum(r.measuredRepose * kRadToDeg) + " deg" +
+                                   (r.method == ReposeMethod::Shipboard
+                                        ? " (" + fmtNum(boxTarget * kRadToDeg) + " deg tilting-box)"
+                                        : std::string()));
   if (r.targetHeap && (!(*r.targetHeap > 0.0) || !(*r.targetHeap < maxA)))
     d.error("--target-heap", "expected an angle > 0 and < max_angle_deg, got " + fmtNum(*r.targetHeap * kRadToDeg) + " deg");
   const std::size_t targets = r.targetHeap ? 2 : 1;
