@@ -112,6 +112,7 @@ const std::vector<BadInput> kCatalogue = {
   {"tilt/rate_wrong_type.json",           {"tilt", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /tilt/rate_deg_per_s: expected a number > 0, got \"fast\""},
   {"tilt/not_an_object.json",             {"tilt", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /tilt: expected a tilt object, got [1,2,3]"},
   {"tilt/seeds_negative_in_list.json",    {"tilt", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /tilt/seeds: expected a count 1..1000 or a non-empty array of seeds (integers >= 0), got [1,-2]"},
+  {"tilt/seeds_twice.json",               {"tilt", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /tilt/seeds: expected seeds given once each (1 is given twice), got [1,2,1]"},
   {"tilt/vtk_frames_huge.json",           {"tilt", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /tilt/output/vtk_frames: expected an integer in [0, 100000], got 1000000000000.0"},
   {"tilt/rate_huge_exponent.json",        {"tilt", "{IN}", "--out", "{OUT}"}, 2, "number overflow parsing '1e400'"},
   {"tilt/step_above_max.json",            {"tilt", "{IN}", "--out", "{OUT}"}, 2, "{IN}: /tilt/step_deg: expected a number > 0 and <= max_angle_deg (50), got 60"},

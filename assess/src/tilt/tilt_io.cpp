@@ -1,5 +1,6 @@
 // Tilt cases: a pour case (case_io.cpp) plus a "tilt" object, with every problem reported
 // as "<file>: <pointer>: expected <what>, got <value>" (docs/input-format.md, "Tilt cases").
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -101,7 +102,15 @@ void readTilt(const Reporter& rep, const json* node, TiltRequest& t, std::uint64
         good = (*v)[k].is_number_unsigned() || ((*v)[k].is_number_integer() && (*v)[k].get<long long>() >= 0);
       if (good) {
         for (const auto& e : *v) seeds.push_back(e.get<std::uint64_t>());
-        t.seeds = seeds;
+        // A seed given twice would run again, overwrite its own curves and count as a second,
+        // independent repeat (narrowing the spread it reports).
+        std::vector<std::uint64_t> sorted = seeds;
+        std::sort(sorted.begin(), sorted.end());
+        const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+        if (twice != sorted.end())
+          rep.expected(r.pointer("seeds"), "seeds given once each (" + std::to_string(*twice) + " is given twice)", v);
+        else
+          t.seeds = seeds;
       } else {
         rep.expected(r.pointer("seeds"), "a count 1..1000 or a non-empty array of seeds (integers >= 0)", v);
       }
