@@ -286,6 +286,29 @@ TEST(ExeResume, TiltInterruptedAndResumedIsBitIdentical) {
   expectSameOutputs(s.dir() / "ref", s.dir() / "c");
 }
 
+// Cancelled before any seed finished, a tilt has nothing of its own to write; a result.json
+// already in the folder is an earlier run's (here one that says "complete": true) and is
+// removed, with a warning, so that the folder does not hold another run's finished result
+// beside this run's checkpoint (before 2026-12-24 it stayed). The resumed run ends as an
+// uninterrupted one.
+TEST(ExeResume, TiltCancelledBeforeAnySeedFinishedLeavesNoEarlierResult) {
+  Sandbox s;
+  fs::create_directories(s.dir() / "a");
+  std::ofstream(s.dir() / "a/result.json") << R"({"complete": true, "seeds": []})";
+  const Outcome a = s.run(tiltArgs("a"), signalAt("seed 1/2 step 2.00 deg"));
+  ASSERT_EQ(a.code, 130) << a.err;
+  EXPECT_FALSE(fs::exists(s.dir() / "a/result.json"));
+  EXPECT_NE(a.err.find("result.json: removed, an earlier run's (this run was cancelled before any seed finished)"),
+            std::string::npos)
+      << a.err;
+  ASSERT_TRUE(fs::exists(s.dir() / "a/resume.bin"));
+  const Outcome again = s.run(tiltArgs("a", {"--resume"}));
+  ASSERT_EQ(again.code, 0) << again.err;
+  const auto j = nlohmann::json::parse(slurp(s.dir() / "a/result.json"));
+  EXPECT_TRUE(j["complete"].get<bool>());
+  EXPECT_EQ(j["seeds"].size(), 2u);
+}
+
 TEST(ExeResume, TiltContinuousProtocolResumesBitIdentical) {
   // The constant-rate protocol keeps its own counters (the next sample, the steps since the
   // tilt began): 8 deg/s to 2 deg, one seed, SIGINT at the 1 deg sample.

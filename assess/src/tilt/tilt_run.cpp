@@ -921,6 +921,13 @@ TiltResult runTilt(const TiltRequest& req, ProgressSink& progress, const CancelT
       r.complete = false;
       summarizeTilt(r);
       writeTiltOutputs(r, req.outDir);
+    } else if (!req.outDir.empty()) {
+      // No seed finished: nothing of this run to write, and a result.json already there is an
+      // earlier run's (perhaps "complete": true, of another case) beside this run's checkpoint.
+      std::error_code ec;
+      const fs::path old = fs::path(req.outDir) / "result.json";
+      if (fs::exists(old, ec) && fs::remove(old, ec))
+        progress.warning(old.string() + ": removed, an earlier run's (this run was cancelled before any seed finished)");
     }
     throw Cancelled{};
   }
