@@ -144,11 +144,16 @@ int runTilt(const po::variables_map& vm) {
   row("heap formation", r.heapFormation);
   row("angle of repose (IMSBC)", r.repose);
   row("surface after failure", r.surfaceAfterFailure);
-  if (r.repose.count) {
+  if (r.repose.everySeed()) {
     std::printf("IMSBC angle of repose (mean, to half a degree): %.1f deg\n",
                 std::round(2.0 * r.repose.mean * core::kRadToDeg) / 2.0);
     std::printf("shipboard-method equivalent %.1f deg: alpha_t = alpha_s + 3 deg is UNVERIFIED ([R], rules.md 1.8)\n",
                 r.repose.mean * core::kRadToDeg - 3.0);
+  } else if (!r.repose.perSeed.empty()) {
+    const std::size_t n = r.repose.perSeed.size();
+    std::printf("IMSBC angle of repose: not given; %s; lower bound %.1f deg\n",
+                assess::reposeNotGivenText(n - static_cast<std::size_t>(r.repose.count), n, p.maxAngle).c_str(),
+                r.repose.lowerBound(p.maxAngle) * core::kRadToDeg);
   }
   for (const auto& s : r.seeds)
     std::printf("seed %llu: %zu particles, tilted to %s deg%s, %llu steps, %.1f s; largest overlap %.3g %% of a diameter "

@@ -86,15 +86,23 @@ rules::Report resultsReport(const ResultsReportInput& in) {
                           a(s.angles.surfaceAfterFailure)});
     }
     auto stat = [&](const AngleStats& st) {
-      return st.count ? fmt(st.mean * kRadToDeg) + (std::isfinite(st.ci95Half) ? " +/- " + fmt(st.ci95Half * kRadToDeg) : std::string())
-                      : std::string("-");
+      if (!st.count) return std::string("-");
+      std::string v = fmt(st.mean * kRadToDeg) + (std::isfinite(st.ci95Half) ? " +/- " + fmt(st.ci95Half * kRadToDeg) : std::string());
+      if (!st.everySeed()) v += " (" + std::to_string(st.count) + " of " + std::to_string(st.perSeed.size()) + " seeds)";
+      return v;
     };
     tab.rows.push_back({"mean (95 %)", "", stat(t.heapFormation), stat(t.repose), stat(t.surfaceAfterFailure)});
     sec.tables.push_back(std::move(tab));
-    if (t.repose.count)
+    if (t.repose.everySeed())
       sec.paragraphs.push_back("IMSBC angle of repose (mean, to half a degree): " +
                                fmt(std::round(2.0 * t.repose.mean * kRadToDeg) / 2.0, "%.1f") + " deg. Criterion: " +
                                t.repose.criterion);
+    else if (!t.repose.perSeed.empty())
+      sec.paragraphs.push_back("IMSBC angle of repose: not given; " +
+                               reposeNotGivenText(t.repose.perSeed.size() - static_cast<std::size_t>(t.repose.count),
+                                                  t.repose.perSeed.size(), t.protocol.maxAngle) +
+                               "; lower bound " + fmt(t.repose.lowerBound(t.protocol.maxAngle) * kRadToDeg, "%.1f") +
+                               " deg. Criterion: " + t.repose.criterion);
     sec.figures.push_back({"Centre-of-mass displacement against tilt",
                            "Downhill along the base (solid) and normal to it (dashed), per seed.", tiltComPlot(t).render()});
     rep.sections.push_back(std::move(sec));

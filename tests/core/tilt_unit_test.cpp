@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bulkshift/assess/tilt.hpp"
+#include "bulkshift/assess/tilt_session.hpp"
 #include "bulkshift/core/diagnostics.hpp"
 #include "bulkshift/core/vec.hpp"
 
@@ -261,6 +262,65 @@ TEST(TiltResultJson, HasTheRequiredKeys) {
   EXPECT_EQ(j["protocol"]["kind"], "continuous");
   EXPECT_EQ(j["curves"][0]["angle_deg"].size(), s.curve.size());
   EXPECT_NE(j["imsbc"]["shipboard_conversion"].get<std::string>().find("UNVERIFIED"), std::string::npos);
+}
+
+// A seed that never slid by the end of its tilt (max_angle 50 deg) has its angle of repose
+// above 50 deg. The IMSBC figure used to be the mean of the seeds that slid (here 41 deg, from
+// 40 and 42) with nothing said: it is now not given, with the reason, and the lower bound
+// counts the missing seed at 50 deg: (40 + 42 + 50) / 3 = 44 deg exactly.
+TEST(TiltResultJson, NoImsbcAngleWhenASeedNeverSlid) {
+  const double d = kDegToRad;
+  assess::TiltResult r;
+  r.protocol.maxAngle = 50 * d;
+  r.repose = assess::angleStats({40 * d, std::nullopt, 42 * d}, "r");
+  EXPECT_FALSE(r.repose.everySeed());
+  EXPECT_NEAR(r.repose.lowerBound(r.protocol.maxAngle) / d, 44.0, 1e-12);
+  const auto j = r.toJson();
+  EXPECT_TRUE(j["imsbc"]["angle_of_repose_deg"].is_null());
+  EXPECT_TRUE(j["imsbc"]["shipboard_equivalent_deg"].is_null());
+  EXPECT_NEAR(j["imsbc"]["lower_bound_deg"].get<double>(), 44.0, 1e-9);
+  EXPECT_EQ(j["imsbc"]["not_given"].get<std::string>().rfind("1 of 3 seeds did not slide in bulk by the end of the tilt (50.0 deg)", 0), 0u)
+      << j["imsbc"]["not_given"];
+  // The statistics themselves still say which seeds found it.
+  EXPECT_NEAR(j["repose_angle_deg"]["mean"].get<double>(), 41.0, 1e-9);
+  EXPECT_EQ(j["repose_angle_deg"]["found"].get<int>(), 2);
+  // All three found: the IMSBC figure is their mean to half a degree, and no bound is written.
+  r.repose = assess::angleStats({40 * d, 41 * d, 42.4 * d}, "r");
+  ASSERT_TRUE(r.repose.everySeed());
+  const auto k = r.toJson();
+  EXPECT_NEAR(k["imsbc"]["angle_of_repose_deg"].get<double>(), 41.0, 1e-12);
+  EXPECT_FALSE(k["imsbc"].contains("lower_bound_deg"));
+  EXPECT_FALSE(assess::angleStats({}, "r").everySeed());
+}
+
+// A result read back (the GUI's "open", `bulkshift report --tilt`) has the run's protocol and
+// criteria, not the defaults: its criterion texts and the IMSBC lower bound come from them.
+// The round trip gives the same protocol and criteria blocks (degrees rounded to 1e-9 at most).
+TEST(TiltResultJson, ReadBackKeepsTheRunsProtocolAndCriteria) {
+  const double d = kDegToRad;
+  assess::TiltResult r;
+  r.protocol.kind = assess::TiltProtocolKind::StepRelax;
+  r.protocol.maxAngle = 48 * d;
+  r.protocol.stopAfterFailure = -1.0;
+  r.protocol.stepAngle = 0.4 * d;
+  r.protocol.maxHold = 0.7;
+  r.criteria.bulkFraction = 0.35;
+  r.criteria.sustain = 1.5 * d;
+  r.criteria.moveDisplacement = 0.8;
+  assess::TiltSeedResult s;
+  s.seed = 3;
+  s.curve = curve(25.0, 42.0);
+  s.scales = scales();
+  s.angles = assess::detectAngles(s.curve, r.criteria, s.scales);
+  r.seeds.push_back(s);
+  r.repose = assess::angleStats({s.angles.repose.angle}, assess::reposeCriterionText(r.criteria));
+  const auto j = r.toJson();
+  const assess::TiltResult back = assess::tiltResultFromJson(j);
+  EXPECT_EQ(back.toJson()["criteria"], j["criteria"]);
+  EXPECT_EQ(back.toJson()["protocol"], j["protocol"]);
+  EXPECT_EQ(back.repose.criterion, assess::reposeCriterionText(r.criteria));
+  EXPECT_NEAR(back.protocol.maxAngle / d, 48.0, 1e-12);
+  EXPECT_LT(back.protocol.stopAfterFailure, 0.0);
 }
 
 TEST(TiltCase, ParsesAndReportsErrors) {

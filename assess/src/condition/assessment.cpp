@@ -671,12 +671,23 @@ AssessmentResult runAssessment(const AssessmentRequest& req, ProgressSink& progr
       r.header.seeds.insert(r.header.seeds.end(), tr.seeds.begin(), tr.seeds.end());
       auto& hf = s.hold(h.name).facts;
       const std::string srcT = "virtual tilting test " + h.cargo.tiltCase;
-      if (t.heapFormation.count > 0)
+      // A fact needs every seed: a seed that never reached the angle has it above the end of
+      // its tilt, and the mean of the others would understate the material's (AngleStats::everySeed).
+      if (t.heapFormation.everySeed())
         hf["tilt.heap_formation_angle_deg"] = {t.heapFormation.mean * kRad, "deg", Provenance::Simulated, srcT};
-      if (t.repose.count > 0) hf["tilt.angle_of_repose_deg"] = {t.repose.mean * kRad, "deg", Provenance::Simulated, srcT};
+      else if (t.heapFormation.count > 0)
+        d.warnings.push_back("tilt " + h.name + ": heap formation found in " + std::to_string(t.heapFormation.count) +
+                             " of " + std::to_string(t.seeds.size()) + " seeds; tilt.heap_formation_angle_deg is not set");
+      if (t.repose.everySeed())
+        hf["tilt.angle_of_repose_deg"] = {t.repose.mean * kRad, "deg", Provenance::Simulated, srcT};
+      else if (!t.repose.perSeed.empty())
+        d.warnings.push_back("tilt " + h.name + ": " +
+                             reposeNotGivenText(t.repose.perSeed.size() - static_cast<std::size_t>(t.repose.count),
+                                                t.repose.perSeed.size(), t.protocol.maxAngle) +
+                             "; tilt.angle_of_repose_deg is not set");
       sim.paragraphs.push_back(h.name + ": virtual tilting test (" + std::to_string(t.seeds.size()) +
-                               " seeds): heap formation " + (t.heapFormation.count ? fdeg(t.heapFormation.mean) : "-") +
-                               " deg, angle of repose " + (t.repose.count ? fdeg(t.repose.mean) : "-") + " deg.");
+                               " seeds): heap formation " + (t.heapFormation.everySeed() ? fdeg(t.heapFormation.mean) : "-") +
+                               " deg, angle of repose " + (t.repose.everySeed() ? fdeg(t.repose.mean) : "-") + " deg.");
       if (!req.outDir.empty() && fs::exists(fs::path(tr.outDir) / "com.svg"))
         sim.figures.push_back({h.name + ": tilting test", "the cargo's centre of mass during the tilt",
                                readFile((fs::path(tr.outDir) / "com.svg").string())});

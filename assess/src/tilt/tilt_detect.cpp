@@ -264,6 +264,23 @@ nlohmann::json AngleStats::toJson() const {
   return j;
 }
 
+std::string reposeNotGivenText(std::size_t missing, std::size_t seeds, double maxAngle) {
+  char b[400];
+  std::snprintf(b, sizeof b,
+                "%zu of %zu seeds did not slide in bulk by the end of the tilt (%.1f deg): their angle of repose is "
+                "above it, so the mean of the seeds that slid would understate the material's; no IMSBC angle is "
+                "given (lower_bound_deg counts those seeds at %.1f deg)",
+                missing, seeds, maxAngle * kRadToDeg, maxAngle * kRadToDeg);
+  return b;
+}
+
+double AngleStats::lowerBound(double reached) const {
+  if (perSeed.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0.0;
+  for (const auto& v : perSeed) sum += v ? *v : reached;
+  return sum / static_cast<double>(perSeed.size());
+}
+
 void summarizeTilt(TiltResult& r) {
   std::vector<std::optional<double>> h, a, sa;
   for (const auto& s : r.seeds) {

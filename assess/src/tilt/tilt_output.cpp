@@ -146,12 +146,17 @@ nlohmann::json TiltResult::toJson() const {
   j["impact_speed_m_s"] = impactSpeed;
   // IMSBC reporting: the mean of the tests to half a degree; the shipboard conversion.
   nlohmann::json im;
-  im["angle_of_repose_deg"] = repose.toJson()["mean_to_half_degree"];
+  const bool all = repose.everySeed();
+  im["angle_of_repose_deg"] = all ? repose.toJson()["mean_to_half_degree"] : nlohmann::json(nullptr);
   im["note"] = "IMSBC App. 2 2.1: the angle of repose is the box-top angle to the horizontal when the material just "
                "begins to slide in bulk; the code reports the mean of three tests to half a degree (the mean of "
                "three is tagged [R], unverified, in rules.md 1.7)";
-  im["shipboard_equivalent_deg"] =
-      std::isfinite(repose.mean) ? nlohmann::json(repose.mean * kRadToDeg - 3.0) : nlohmann::json(nullptr);
+  im["shipboard_equivalent_deg"] = all ? nlohmann::json(repose.mean * kRadToDeg - 3.0) : nlohmann::json(nullptr);
+  if (!all && !repose.perSeed.empty()) {
+    const std::size_t missing = repose.perSeed.size() - static_cast<std::size_t>(repose.count);
+    im["lower_bound_deg"] = repose.lowerBound(p.maxAngle) * kRadToDeg;
+    im["not_given"] = reposeNotGivenText(missing, repose.perSeed.size(), p.maxAngle);
+  }
   im["shipboard_conversion"] = "alpha_t = alpha_s + 3 deg (IMSBC App. 2 2.2). UNVERIFIED: the +3 deg is tagged [R] in "
                                "rules.md 1.8 (not confirmed against the official text); do not use it as a rule";
   j["imsbc"] = im;

@@ -120,11 +120,16 @@ rules::svg::LinePlot tiltComPlot(const TiltResult& r, std::optional<double> curr
     plot.series.push_back(std::move(a));
     plot.series.push_back(std::move(n));
   }
+  // A mean over only some of the seeds says so in its label (AngleStats::everySeed).
+  auto of = [](const AngleStats& a) {
+    return a.everySeed() ? std::string()
+                         : " (" + std::to_string(a.count) + " of " + std::to_string(a.perSeed.size()) + " seeds)";
+  };
   if (r.heapFormation.count)
-    plot.markers.push_back({r.heapFormation.mean * kRadToDeg, "heap formation " + fmt(r.heapFormation.mean * kRadToDeg, "%.1f"),
-                            "#2ca02c"});
+    plot.markers.push_back({r.heapFormation.mean * kRadToDeg,
+                            "heap formation " + fmt(r.heapFormation.mean * kRadToDeg, "%.1f") + of(r.heapFormation), "#2ca02c"});
   if (r.repose.count)
-    plot.markers.push_back({r.repose.mean * kRadToDeg, "repose " + fmt(r.repose.mean * kRadToDeg, "%.1f"), "#d62728"});
+    plot.markers.push_back({r.repose.mean * kRadToDeg, "repose " + fmt(r.repose.mean * kRadToDeg, "%.1f") + of(r.repose), "#d62728"});
   if (currentAngle) plot.markers.push_back({*currentAngle * kRadToDeg, "now " + fmt(*currentAngle * kRadToDeg, "%.1f"), "#555555"});
   return plot;
 }
@@ -150,6 +155,40 @@ TiltResult tiltResultFromJson(const nlohmann::json& j) {
     r.protocol.kind = p.at("kind").get<std::string>() == "continuous" ? TiltProtocolKind::Continuous : TiltProtocolKind::StepRelax;
     if (p.contains("rate_deg_per_s")) r.protocol.rate = num(p["rate_deg_per_s"]) * kDegToRad;
     if (p.contains("step_deg")) r.protocol.stepAngle = num(p["step_deg"]) * kDegToRad;
+    // The rest of the protocol and the criteria as the run had them: the criterion texts and
+    // the IMSBC lower bound (AngleStats::lowerBound at max_angle) are rebuilt from them, and a
+    // result read back used to describe the default criteria rather than the run's.
+    auto angle = [&](const nlohmann::json& o, const char* name, double& to) {
+      if (o.contains(name) && o[name].is_number()) to = o[name].get<double>() * kDegToRad;
+    };
+    auto plain = [&](const nlohmann::json& o, const char* name, double& to) {
+      if (o.contains(name) && o[name].is_number()) to = o[name].get<double>();
+    };
+    angle(p, "max_angle_deg", r.protocol.maxAngle);
+    angle(p, "stop_after_failure_deg", r.protocol.stopAfterFailure);
+    if (p.contains("stop_after_failure_deg") && p["stop_after_failure_deg"].is_null()) r.protocol.stopAfterFailure = -1.0;
+    angle(p, "sample_deg", r.protocol.sampleAngle);
+    angle(p, "spin_up_deg", r.protocol.spinUpAngle);
+    angle(p, "step_rate_deg_per_s", r.protocol.stepRate);
+    angle(p, "coarse_step_deg", r.protocol.coarseStepAngle);
+    plain(p, "hold_ke_threshold", r.protocol.holdKeThreshold);
+    plain(p, "min_hold_s", r.protocol.minHold);
+    plain(p, "max_hold_s", r.protocol.maxHold);
+    plain(p, "coarse_quiet_share", r.protocol.coarseQuietShare);
+    where = "/criteria";
+    if (j.contains("criteria")) {
+      const auto& c = j.at("criteria");
+      plain(c, "move_displacement_d", r.criteria.moveDisplacement);
+      plain(c, "motion_speed_sqrt_gd", r.criteria.motionSpeed);
+      plain(c, "moved_speed_sqrt_gd", r.criteria.movedSpeed);
+      plain(c, "heap_layers", r.criteria.heapLayers);
+      angle(c, "sustain_deg", r.criteria.sustain);
+      plain(c, "sustain_share", r.criteria.sustainShare);
+      plain(c, "heap_com_shift_d", r.criteria.heapComShift);
+      plain(c, "bulk_fraction", r.criteria.bulkFraction);
+      plain(c, "bulk_com_shift_l", r.criteria.bulkComShift);
+      angle(c, "after_failure_deg", r.criteria.afterFailure);
+    }
     where = "/seeds";
     const auto& seeds = j.at("seeds");
     const auto& curves = j.at("curves");

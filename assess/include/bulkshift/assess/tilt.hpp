@@ -151,6 +151,8 @@ TiltAngles detectAngles(const std::vector<TiltSample>& curve, const TiltCriteria
 /// The criteria in words (for the JSON and the docs).
 std::string heapCriterionText(const TiltCriteria& c);
 std::string reposeCriterionText(const TiltCriteria& c);
+/// Why no IMSBC angle of repose is given: `missing` of `seeds` did not slide by `maxAngle` (rad).
+std::string reposeNotGivenText(std::size_t missing, std::size_t seeds, double maxAngle);
 std::string surfaceCriterionText(const TiltCriteria& c);
 
 /// The displacement (m) over a window above which a particle counts as moved:
@@ -187,6 +189,13 @@ struct AngleStats {
   double ci95Low = 0.0, ci95High = 0.0, ci95Half = 0.0;  ///< mean -/+ t s / sqrt(n); NaN for n < 2
   std::string criterion;
   nlohmann::json toJson() const;  ///< degrees
+  /// Every seed found the angle (and there was at least one). A seed that never reached it
+  /// by the end of its tilt has an angle above that end: the mean of the others understates
+  /// the whole, so the IMSBC figure and the assessment's simulated fact need all of them.
+  bool everySeed() const { return count > 0 && static_cast<std::size_t>(count) == perSeed.size(); }
+  /// A lower bound of the mean over all seeds (rad): each missing seed counted at `reached`,
+  /// the angle its tilt ended at. NaN when no seed is given.
+  double lowerBound(double reached) const;
 };
 AngleStats angleStats(const std::vector<std::optional<double>>& perSeed, const std::string& criterion);
 
