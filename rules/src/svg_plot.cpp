@@ -71,7 +71,7 @@ std::string LinePlot::render() const {
     }
   if (!(xhi >= xlo)) xlo = 0, xhi = 1;
   if (!(yhi >= ylo)) ylo = 0, yhi = 1;
-  if (xhi - xlo < 1e-12) xhi = xlo + 1;
+  if (xhi - xlo < 1e-12) { xlo -= 0.5; xhi += 0.5; }  // one x: centred, as y
   if (yhi - ylo < 1e-12) { ylo -= 0.5; yhi += 0.5; }
   const double pad = 0.05 * (yhi - ylo);
   ylo -= pad;

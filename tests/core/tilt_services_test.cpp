@@ -274,6 +274,27 @@ TEST(RateStudyService, TableModeRunsTheGivenRatesFastestFirst) {
   EXPECT_EQ(j.at("status"), "done");
 }
 
+// A study of one rate draws that rate's angles as dots in rate_angles.svg (one per angle
+// found); a line through one point draws nothing, and the plot used to be empty.
+TEST(RateStudyService, ASingleRateIsPlottedAsDots) {
+  assess::RateStudyRequest req;
+  req.base = tinyBox(kLowFriction);
+  req.rates = {32.0 * core::kDegToRad};
+  const fs::path dir = freshDir("rate-one");
+  req.outDir = dir.string();
+  assess::NullProgress p;
+  assess::CancelToken c;
+  const auto r = assess::runRateStudy(req, p, c);
+  ASSERT_EQ(r.points.size(), 1u);
+  const int found = (r.points[0].heap.count > 0) + (r.points[0].repose.count > 0);
+  ASSERT_GT(found, 0) << "the tiny low-friction box must find an angle for this test";
+  std::ifstream in(dir / "rate_angles.svg");
+  const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  int dots = 0;
+  for (std::size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) ++dots;
+  EXPECT_EQ(dots, found) << svg;
+}
+
 // Each seed's largest overlap over the tilt (TiltSeedResult::maxOverlapRatio) goes to
 // result.json with the tilt it happened at, and a warning says so above
 // /solver/overlap_warning, on either side of the threshold.

@@ -118,7 +118,7 @@ void writeOutputs(const RateStudyResult& r, const std::string& dir) {
     com.series.push_back(std::move(s));
   }
   core::writeFileAtomic((fs::path(dir) / "rate_com.svg").string(), com.render());
-  // Angles and flow against the rate (continuous points only; the step limit as markers).
+  // Angles against the rate (continuous rates only: the step limit has no rate to stand at).
   svg::LinePlot ang;
   ang.title = "Critical angles against tilt rate (seed means)";
   ang.xLabel = "tilt rate (deg/s)";
@@ -138,6 +138,9 @@ void writeOutputs(const RateStudyResult& r, const std::string& dir) {
     rp.x.push_back(p->rate * kRadToDeg);
     rp.y.push_back(p->repose.count ? p->repose.mean * kRadToDeg : kNaN);
   }
+  // A dot at each rate: the data are at discrete rates, and a single rate drew no line at all
+  // (an empty rate_angles.svg).
+  h.points = rp.points = true;
   ang.series = {h, rp};
   core::writeFileAtomic((fs::path(dir) / "rate_angles.svg").string(), ang.render());
 }
