@@ -2,6 +2,8 @@
 #include "bulkshift/rules/catalogue.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -40,6 +42,7 @@ const char* toString(ControlStatus s) {
 }
 
 double Table::interpolate(double at) const {
+  if (!std::isfinite(at)) return std::numeric_limits<double>::quiet_NaN();  // not an end of the table
   if (x.empty()) return 0.0;
   if (at <= x.front()) return y.front();
   if (at >= x.back()) return y.back();

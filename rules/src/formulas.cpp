@@ -30,6 +30,9 @@ WeatherTables WeatherTables::fromCatalogue(const Catalogue& c, const std::string
 RollAngleResult rollAngle(const WeatherTables& t, const RollAngleInputs& in) {
   if (!(in.breadth_m > 0) || !(in.draught_m > 0) || !(in.lengthWaterline_m > 0) || !(in.gm_m > 0))
     throw std::invalid_argument("rollAngle: B, d, L_wl and GM must be positive");
+  // Every input finite: a NaN KG or C_B would read past a table's end and turn phi1 into 0.
+  for (double v : {in.breadth_m, in.draught_m, in.lengthWaterline_m, in.gm_m, in.kg_m, in.blockCoefficient, in.bilgeKeelArea_m2})
+    if (!std::isfinite(v)) throw std::invalid_argument("rollAngle: every input must be finite");
   RollAngleResult r;
   r.bOverD = in.breadth_m / in.draught_m;
   r.x1 = t.x1.interpolate(r.bOverD);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "bulkshift/rules/atomic_write.hpp"
 #include "bulkshift/rules/formulas.hpp"
@@ -53,6 +54,16 @@ TEST(WeatherCriterion, RollAngleMatchesTheHandCalculation) {
   EXPECT_DOUBLE_EQ(t.s.interpolate(5.0), 0.100);
   EXPECT_DOUBLE_EQ(t.s.interpolate(25.0), 0.035);
   in.gm_m = 0;
+  EXPECT_THROW(rollAngle(t, in), std::invalid_argument);
+  // Not a number is no end of a table (it read past the end before 2026-12-24), and a NaN
+  // input is refused rather than turned into phi1 = 0 by the square root's guard.
+  EXPECT_TRUE(std::isnan(t.x1.interpolate(std::nan(""))));
+  EXPECT_TRUE(std::isnan(t.s.interpolate(std::numeric_limits<double>::infinity())));
+  in.gm_m = 1.6;
+  in.kg_m = std::nan("");
+  EXPECT_THROW(rollAngle(t, in), std::invalid_argument);
+  in.kg_m = 8.2;
+  in.blockCoefficient = std::nan("");
   EXPECT_THROW(rollAngle(t, in), std::invalid_argument);
 }
 
