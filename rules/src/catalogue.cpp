@@ -144,6 +144,11 @@ std::optional<Rule> parseRule(const std::string& text, const std::string& file, 
     r.error("/rationale", "missing; this tool's own rules must give their rationale");
   rule.references = r.strList(doc, "", "references");
   rule.tags = r.strList(doc, "", "tags");
+  // Tags steer the report (cargo_shift puts a finding into the cargo-shift risk), so a tag the
+  // report does not know is refused: "cargo-shift" used to leave the risk LOW over a FAIL.
+  for (std::size_t i = 0; i < rule.tags.size(); ++i)
+    if (rule.tags[i] != "cargo_shift")
+      r.error("/tags/" + std::to_string(i), "is \"" + rule.tags[i] + "\"; expected a known tag: cargo_shift");
 
   auto chk = doc.find("check");
   if (chk == doc.end()) {

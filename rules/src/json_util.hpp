@@ -1,7 +1,9 @@
 // Internal: JSON reading helpers that record problems with pointers instead of throwing.
 #pragma once
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "bulkshift/rules/problems.hpp"
 
@@ -92,9 +94,60 @@ struct Reader {
 };
 
 /// Parses JSON text; a problem (with the byte offset) and nullopt-like null on a syntax error.
+/// A key given twice in one object is a problem too, at its pointer: nlohmann keeps the last
+/// one silently, so a rule file with two "limit" fields used to check whichever came second.
 inline json parseJson(const std::string& text, const std::string& file, Problems& problems) {
+  // The parser's callback sees every key and every container's start and end; one frame per
+  // open container holds its keys (objects) or its next index (arrays) and its own token.
+  struct Frame {
+    bool array = false;
+    std::size_t next = 0;
+    std::vector<std::string> keys;
+    std::string token;  // this container's token in its parent
+  };
+  std::vector<Frame> open;
+  std::string pendingKey;  // the key just read: the token of the value that follows
+  auto tokenForValue = [&]() -> std::string {
+    if (open.empty()) return "";
+    Frame& f = open.back();
+    return f.array ? std::to_string(f.next++) : pendingKey;
+  };
+  auto pointer = [&]() {
+    std::string p;
+    for (std::size_t i = 1; i < open.size(); ++i) p += "/" + open[i].token;
+    return p;
+  };
+  const json::parser_callback_t cb = [&](int, json::parse_event_t ev, json& parsed) {
+    switch (ev) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start: {
+        Frame f;
+        f.token = tokenForValue();
+        f.array = ev == json::parse_event_t::array_start;
+        open.push_back(std::move(f));
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        if (!open.empty()) open.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        pendingKey = key(parsed.get<std::string>());
+        auto& keys = open.back().keys;
+        if (std::find(keys.begin(), keys.end(), pendingKey) != keys.end())
+          problems.add(file, pointer() + "/" + pendingKey, "duplicate key (each key may appear only once in an object)");
+        else
+          keys.push_back(pendingKey);
+        break;
+      }
+      case json::parse_event_t::value:
+        (void)tokenForValue();
+        break;
+    }
+    return true;
+  };
   try {
-    return json::parse(text);
+    return json::parse(text, cb);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for a number such as 1e999
     problems.add(file, "", std::string("not valid JSON: ") + e.what());
     return json::value_t::discarded;

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <set>
+
+#include <nlohmann/json.hpp>
 
 #include "bulkshift/rules/catalogue.hpp"
 #include "bulkshift/rules/hash.hpp"
@@ -42,6 +45,23 @@ TEST(Catalogue, ShippedCatalogueLoadsWhole) {
     }
   }
   EXPECT_EQ(n, 32u);  // the rules of docs/rules.md "Editions shipped"
+}
+
+// The Group A rules (liquefaction: IMSBC 4.5 and 7.3) are cargo-shift checks: a liquefied
+// cargo shifts. Each is tagged cargo_shift, so that a FAIL of one raises the cargo-shift
+// risk; 4.5.1 (the TML test's age) was untagged before 2026-12-24, and a stale TML test then
+// failed the condition with the risk LOW ("every applicable cargo-shift check passed").
+TEST(Catalogue, EveryGroupARuleIsACargoShiftCheck) {
+  int groupA = 0;
+  for (const auto& rs : shipped().rulesets())
+    for (const auto& r : rs.rules) {
+      const std::string text = readText(sourceCatalogue() / r.file);
+      const auto j = nlohmann::json::parse(text);
+      if (j.at("applicability").get<std::string>().find("cargo.group_a") == std::string::npos) continue;
+      ++groupA;
+      EXPECT_NE(std::find(r.tags.begin(), r.tags.end(), "cargo_shift"), r.tags.end()) << r.id;
+    }
+  EXPECT_EQ(groupA, 5);  // 4.5.1, 4.5.2 (two), 7.3.1, 7.3.2
 }
 
 TEST(Catalogue, HashesAreTheFnvOfTheFileBytes) {
@@ -191,6 +211,34 @@ TEST(CatalogueRejects, InvalidJsonAndStrayFiles) {
   const auto p = problemsOf(d);
   EXPECT_TRUE(has(p, kRuleFile, "", "not valid JSON")) << p.str();
   EXPECT_TRUE(has(p, "test/1/notes.txt", "", "unexpected file")) << p.str();
+}
+
+// A key twice in one object is refused at its pointer: the parser keeps the last silently, so
+// a check with two "required" fields used to test whichever came second. Nested objects and
+// arrays of objects give their own pointers; the same key in two sibling objects is fine.
+TEST(CatalogueRejects, DuplicateKeys) {
+  const auto d = makeCatalogue("dup", rule(R"({"type": "compare", "attained": "ship.gm0_m", "op": ">=",
+      "required": "0.15[m]", "required": "0.05[m]"})", R"(, "tags": ["cargo_shift"], "severity": "warn")"));
+  writeText(d / "test/1/controls.json", R"({"schema_version": 1, "code": "TEST", "edition": "1", "controls": [
+    {"clause": "1", "title": "one", "status": "automated", "rules": ["t.gm"]},
+    {"clause": "2", "title": "two", "title": "deux", "status": "automated", "rules": []}]})");
+  const auto p = problemsOf(d);
+  EXPECT_TRUE(has(p, kRuleFile, "/check/required", "duplicate key")) << p.str();
+  EXPECT_TRUE(has(p, kRuleFile, "/severity", "duplicate key")) << p.str();
+  EXPECT_TRUE(has(p, "test/1/controls.json", "/controls/1/title", "duplicate key")) << p.str();
+  std::size_t dups = 0;
+  for (const auto& x : p.items) dups += x.reason.find("duplicate key") != std::string::npos;
+  EXPECT_EQ(dups, 3u) << p.str();  // "clause", "rules" and "status" in both controls are not
+}
+
+// A tag steers the report (cargo_shift: the cargo-shift risk), so a misspelt one is refused.
+TEST(CatalogueRejects, UnknownTag) {
+  const auto d = makeCatalogue("tag", rule(kGoodCheck, R"(, "tags": ["cargo_shift", "cargo-shift"])"));
+  const auto p = problemsOf(d);
+  EXPECT_TRUE(has(p, kRuleFile, "/tags/1", "is \"cargo-shift\"; expected a known tag: cargo_shift")) << p.str();
+  std::size_t inRule = 0;  // the rule is then not loaded, so controls.json's citation of it fails too
+  for (const auto& x : p.items) inRule += x.file == kRuleFile;
+  EXPECT_EQ(inRule, 1u) << p.str();  // the known tag before it is accepted
 }
 
 TEST(CatalogueRejects, BadFactsRegistry) {
