@@ -2,6 +2,7 @@
 #include "bulkshift/rules/engine.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace bulkshift::rules {
 
@@ -134,6 +135,17 @@ Finding evaluateRule(const Ruleset& rs, const Rule& rule, const FactSheet& sheet
 
 std::vector<Finding> evaluate(const Catalogue& catalogue, const FactSheet& sheet, const std::vector<std::string>& rulesetIds) {
   validate(sheet, catalogue.facts());
+  // An id the catalogue does not have is refused: it used to select nothing, and a report
+  // with no findings from that code is not a report that the code was checked.
+  for (const auto& id : rulesetIds) {
+    bool known = false;
+    std::string have;
+    for (const auto& rs : catalogue.rulesets()) {
+      known = known || rs.id == id;
+      have += (have.empty() ? "" : ", ") + rs.id;
+    }
+    if (!known) throw std::invalid_argument("evaluate: no rule set '" + id + "' in the catalogue (it has: " + have + ")");
+  }
   std::vector<Finding> out;
   for (const auto& rs : catalogue.rulesets()) {
     if (!rulesetIds.empty() && std::find(rulesetIds.begin(), rulesetIds.end(), rs.id) == rulesetIds.end()) continue;

@@ -33,19 +33,53 @@ const char* toString(RiskLevel r) {
 
 namespace {
 bool hasTag(const Finding& f, const char* t) { return std::find(f.tags.begin(), f.tags.end(), t) != f.tags.end(); }
-std::string fmt(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", x);
+std::string fmt(double x, int digits) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.*g", digits, x);
   return b;
 }
-std::string qty(const std::optional<Quantity>& q) {
+std::string qty(const std::optional<Quantity>& q, int digits = 4) {
   if (!q) return "";
-  return fmt(q->value) + (q->unit == "1" ? "" : " " + q->unit);
+  return fmt(q->value, digits) + (q->unit == "1" ? "" : " " + q->unit);
+}
+/// Significant digits for the required and attained values of a finding: 4, or as many more
+/// (up to 17) as make two different values print differently. At 4 digits a fail just past
+/// the limit read "0.055 >= 0.055" beside FAIL (an attained 0.0549999 m rad).
+int findingDigits(const Finding& f) {
+  int digits = 4;
+  if (f.required && f.attained && f.required->value != f.attained->value)
+    while (digits < 17 && fmt(f.required->value, digits) == fmt(f.attained->value, digits)) ++digits;
+  return digits;
 }
 std::string findingLine(const Finding& f) {
   return std::string(toString(f.verdict)) + " " + f.ruleId + " (" + f.code + " " + f.clause + ", " + f.subject + "): " + f.message;
 }
 }  // namespace
+
+OverallVerdict overallVerdictOf(const std::vector<Finding>& findings) {
+  bool fail = false, warn = false, manual = false;
+  for (const auto& f : findings) {
+    fail = fail || f.verdict == Verdict::Fail;
+    warn = warn || f.verdict == Verdict::Warn;
+    manual = manual || f.verdict == Verdict::Manual;
+  }
+  // No findings at all: nothing was checked, which is not a pass.
+  return fail ? OverallVerdict::Fail
+       : manual || findings.empty() ? OverallVerdict::Incomplete
+       : warn ? OverallVerdict::PassWithWarnings : OverallVerdict::Pass;
+}
+
+RiskLevel riskLevelOf(const std::vector<Finding>& findings) {
+  bool fail = false, warn = false, manual = false, pass = false;
+  for (const auto& f : findings) {
+    if (!hasTag(f, "cargo_shift")) continue;
+    fail = fail || f.verdict == Verdict::Fail;
+    warn = warn || f.verdict == Verdict::Warn;
+    manual = manual || f.verdict == Verdict::Manual;
+    pass = pass || f.verdict == Verdict::Pass;
+  }
+  return fail ? RiskLevel::High : warn ? RiskLevel::Moderate : (manual || !pass) ? RiskLevel::Unknown : RiskLevel::Low;
+}
 
 void summarise(Report& report, const Catalogue& catalogue, std::vector<Finding> findings,
                const std::vector<std::string>& rulesetIds) {
@@ -58,28 +92,18 @@ void summarise(Report& report, const Catalogue& catalogue, std::vector<Finding> 
     if (used(rs.id)) report.rulesets.push_back({rs.id, rs.code, rs.edition, rs.amendment, rs.hash, rs.files});
   report.findings = std::move(findings);
 
-  bool fail = false, warn = false, manual = false;
-  for (const auto& f : report.findings) {
-    fail = fail || f.verdict == Verdict::Fail;
-    warn = warn || f.verdict == Verdict::Warn;
-    manual = manual || f.verdict == Verdict::Manual;
-  }
-  report.overall = fail ? OverallVerdict::Fail : manual ? OverallVerdict::Incomplete
-                 : warn ? OverallVerdict::PassWithWarnings : OverallVerdict::Pass;
+  report.overall = overallVerdictOf(report.findings);
 
   // Cargo-shift risk from the findings tagged cargo_shift.
-  bool sFail = false, sWarn = false, sManual = false, sPass = false;
+  bool sManual = false;
   report.riskReasons.clear();
   for (const auto& f : report.findings) {
     if (!hasTag(f, "cargo_shift")) continue;
-    sFail = sFail || f.verdict == Verdict::Fail;
-    sWarn = sWarn || f.verdict == Verdict::Warn;
     sManual = sManual || f.verdict == Verdict::Manual;
-    sPass = sPass || f.verdict == Verdict::Pass;
     if (f.verdict == Verdict::Fail || f.verdict == Verdict::Warn || f.verdict == Verdict::Manual)
       report.riskReasons.push_back(findingLine(f));
   }
-  report.risk = sFail ? RiskLevel::High : sWarn ? RiskLevel::Moderate : (sManual || !sPass) ? RiskLevel::Unknown : RiskLevel::Low;
+  report.risk = riskLevelOf(report.findings);
   if (report.risk == RiskLevel::Low) report.riskReasons.push_back("Every applicable cargo-shift check passed.");
   if (report.risk == RiskLevel::Unknown && !sManual)
     report.riskReasons.push_back("No cargo-shift check applied to this condition.");
@@ -243,10 +267,10 @@ Report reportFromJson(const std::string& text) {
   for (auto v : {OverallVerdict::Pass, OverallVerdict::PassWithWarnings, OverallVerdict::Incomplete, OverallVerdict::Fail})
     if (ov == toString(v)) r.overall = v, okv = true;
   if (!okv) pr.add("", "/overall_verdict", "is \"" + ov + "\"; expected PASS, PASS WITH WARNINGS, INCOMPLETE or FAIL");
+  bool okr = false;
   if (!j.contains("risk") || !j["risk"].is_object()) pr.add("", "/risk", "missing or not an object");
   else {
     const std::string lv = in.s(j["risk"], "/risk", "level");
-    bool okr = false;
     for (auto v : {RiskLevel::Low, RiskLevel::Moderate, RiskLevel::High, RiskLevel::Unknown})
       if (lv == toString(v)) r.risk = v, okr = true;
     if (!okr) pr.add("", "/risk/level", "is \"" + lv + "\"; expected LOW, MODERATE, HIGH or UNKNOWN");
@@ -285,6 +309,14 @@ Report reportFromJson(const std::string& text) {
     f.tags = in.sl(o, p, "tags");
     r.findings.push_back(std::move(f));
   }
+  // The verdict and the risk are the findings' (summarise()): a stored banner that disagrees
+  // with its own rows (a hand-edited or stale file) is refused, not shown above them.
+  if (okv && r.overall != overallVerdictOf(r.findings))
+    pr.add("", "/overall_verdict",
+           std::string("is \"") + toString(r.overall) + "\", but the findings give \"" + toString(overallVerdictOf(r.findings)) + "\"");
+  if (okr && r.risk != riskLevelOf(r.findings))
+    pr.add("", "/risk/level",
+           std::string("is \"") + toString(r.risk) + "\", but the cargo-shift findings give \"" + toString(riskLevelOf(r.findings)) + "\"");
   r.recommendations = in.sl(j, "", "recommendations");
   const auto& na = in.arr(j, "", "not_checked");
   for (std::size_t i = 0; i < na.size(); ++i) {
@@ -364,10 +396,16 @@ std::optional<std::string> safeSvg(std::string svg) {
   const std::size_t last = low.find_last_not_of(" \t\r\n");
   if (last < 5 || low.compare(last - 5, 6, "</svg>") != 0) return std::nullopt;
   for (const char* bad : {"<script", "javascript:", "href", "url(", "http", "//", "<foreignobject", "@import", "<!",
-                          "<image", "<use", "src=", "<style", "<iframe", "<object", "<embed", "<?", "data:"})
+                          "<image", "<img", "<use", "src=", "<style", "<iframe", "<object", "<embed", "<?", "data:"})
     if (low.find(bad) != std::string::npos) return std::nullopt;
-  static const std::regex handler(R"(\son[a-z]+\s*=)");
-  if (std::regex_search(low, handler)) return std::nullopt;
+  // Inside each tag, an event handler or a source after any separator a browser accepts
+  // before an attribute (space, '/', a closing quote: `<svg/onload=`, `x="1"onclick=`).
+  static const std::regex attribute(R"((^|[^a-z0-9_:-])(on[a-z]+|src)\s*=)");
+  for (std::size_t open = low.find('<'); open != std::string::npos; open = low.find('<', open + 1)) {
+    const std::size_t close = low.find('>', open);
+    const std::string tag = low.substr(open + 1, close == std::string::npos ? std::string::npos : close - open - 1);
+    if (std::regex_search(tag, attribute)) return std::nullopt;
+  }
   return svg;
 }
 
@@ -463,7 +501,8 @@ std::string renderHtml(const Report& r) {
     o << "<tr><td>" << htmlEscape(f.ruleId) << "<br><span class=\"small\">" << htmlEscape(f.title)
       << (f.kind == "tool" ? " (bulkshift criterion)" : "") << "</span></td><td>" << htmlEscape(f.code + " " + f.edition)
       << "<br>" << htmlEscape(f.clause) << "</td><td>" << htmlEscape(f.subject) << "</td><td class=\"num\">"
-      << htmlEscape((f.required ? f.op + " " : "") + qty(f.required)) << "</td><td class=\"num\">" << htmlEscape(qty(f.attained))
+      << htmlEscape((f.required ? f.op + " " : "") + qty(f.required, findingDigits(f))) << "</td><td class=\"num\">"
+      << htmlEscape(qty(f.attained, findingDigits(f)))
       << "</td><td class=\"num\">" << htmlEscape(qty(f.margin)) << "</td><td class=\"v v-" << vclass(f.verdict) << "\">"
       << htmlEscape(toString(f.verdict)) << "</td><td>" << htmlEscape(f.confidence)
       << (f.toVerify ? "<br><span class=\"verify\">to verify</span>" : "") << "</td><td>" << htmlEscape(f.message);

@@ -100,6 +100,30 @@ TEST(Report, OverallVerdictAndRiskLevels) {
   EXPECT_EQ(r.overall, OverallVerdict::Incomplete);
   summarise(r, shipped(), {manual});
   EXPECT_EQ(r.risk, RiskLevel::Unknown);
+  // No findings: nothing was checked (before 2026-12-24 that read PASS).
+  summarise(r, shipped(), {});
+  EXPECT_EQ(r.overall, OverallVerdict::Incomplete);
+  EXPECT_EQ(r.risk, RiskLevel::Unknown);
+}
+
+// A stored report whose banner disagrees with its own rows (a hand-edited or stale project
+// file) is refused naming the field, rather than shown as PASS above a FAIL row; the report
+// as written reads back.
+TEST(Report, AStoredVerdictThatDisagreesWithItsFindingsIsRefused) {
+  const std::string text = renderJson(report());
+  EXPECT_NO_THROW((void)reportFromJson(text));
+  auto j = nlohmann::json::parse(text);
+  ASSERT_EQ(j["overall_verdict"], "FAIL");
+  j["overall_verdict"] = "PASS";
+  j["risk"]["level"] = "LOW";
+  try {
+    (void)reportFromJson(j.dump());
+    FAIL() << "accepted";
+  } catch (const CatalogueError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("/overall_verdict: is \"PASS\", but the findings give \"FAIL\""), std::string::npos) << m;
+    EXPECT_NE(m.find("/risk/level: is \"LOW\", but the cargo-shift findings give \"HIGH\""), std::string::npos) << m;
+  }
 }
 
 TEST(Report, JsonHasMachineReadableFindingsAndRoundTrips) {
@@ -163,6 +187,40 @@ TEST(Report, HtmlIsSelfContained) {
   EXPECT_NE(html.find("Not checked"), std::string::npos);
 }
 
+// A value just past its limit prints with the digits that tell it from the limit: at 4
+// significant digits an attained 0.0549999 m rad against >= 0.055 read "0.055" beside FAIL.
+// Values that differ only past 4 digits get as many as it takes; others keep 4.
+TEST(Report, AFailJustPastTheLimitShowsTheDigitsThatSeparateThem) {
+  Report r = report();
+  Finding* f = nullptr;
+  for (auto& g : r.findings)
+    if (g.required && g.attained && !f) f = &g;
+  ASSERT_NE(f, nullptr);
+  f->required = Quantity{0.055, "m rad"};
+  f->attained = Quantity{0.0549999, "m rad"};
+  f->op = ">=";
+  std::string html = renderHtml(r);
+  EXPECT_NE(html.find("&gt;= 0.055 m rad</td><td class=\"num\">0.0549999 m rad</td>"), std::string::npos);
+  f->attained = Quantity{0.0712345, "m rad"};
+  html = renderHtml(r);
+  EXPECT_NE(html.find("&gt;= 0.055 m rad</td><td class=\"num\">0.07123 m rad</td>"), std::string::npos);
+}
+
+// Evaluating a named rule set evaluates it alone; a name the catalogue lacks is refused with
+// the names it has (it used to select nothing: a report with no findings from that code).
+TEST(Report, EvaluatingAnUnknownRuleSetIsRefused) {
+  const auto only = evaluate(shipped(), condition(), {"is-code/2008"});
+  ASSERT_FALSE(only.empty());
+  for (const auto& f : only) EXPECT_EQ(f.code, "IS Code") << f.ruleId;
+  try {
+    (void)evaluate(shipped(), condition(), {"is-code/2008", "imsbc/2009"});
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no rule set 'imsbc/2009' in the catalogue (it has: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("imsbc/2008-amdt-07-23"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Report, HtmlEscapesHostileText) {
   Report r = report("<script>alert('x')</script> & \"Ship\"");
   r.sections[0].paragraphs.push_back("<img src=x onerror=alert(1)>");
@@ -180,12 +238,23 @@ TEST(Report, HtmlEscapesHostileText) {
 TEST(Report, HostileSvgIsReplacedByANote) {
   for (const char* svg : {"<svg><script>alert(1)</script></svg>", "<svg><image href=\"http://x/y.png\"/></svg>",
                           "<svg><rect onload=\"alert(1)\"/></svg>", "<svg><rect style=\"fill:url(#a)\"/></svg>",
-                          "<svg><foreignObject></foreignObject></svg>", "not svg at all", "<svg><use xlink:href=\"a.svg#b\"/></svg>"}) {
+                          "<svg><foreignObject></foreignObject></svg>", "not svg at all", "<svg><use xlink:href=\"a.svg#b\"/></svg>",
+                          // A handler or a source after a '/' or a closing quote, not a space (a
+                          // browser runs both; the filter let them through before 2026-12-24).
+                          "<svg/onload=alert(1)></svg>", "<svg><rect x=\"1\"onclick=\"alert(1)\"/></svg>",
+                          "<svg><img src = \"a.png\"/></svg>", "<svg><rect/src\t=\"a.png\"/></svg>"}) {
     Report r = report();
     r.sections[0].figures[0].svg = svg;
     const std::string html = renderHtml(r);
     EXPECT_NE(html.find("[figure omitted"), std::string::npos) << svg;
-    for (const char* bad : {"http", "<script", "onload", "url(", "href", "foreignObject"})
+    for (const char* bad : {"http", "<script", "onload", "onclick", "url(", "href", "foreignObject", "a.png"})
       EXPECT_EQ(html.find(bad), std::string::npos) << svg << " leaks " << bad;
   }
+  // Text that only looks like a handler, outside any tag, is kept: our plots write labels
+  // such as "onset = 36.5 deg" and "src" in prose.
+  Report r = report();
+  r.sections[0].figures[0].svg = "<svg><text x=\"1\" y=\"2\">flow onset = 36.5 deg; src = the run</text></svg>";
+  const std::string html = renderHtml(r);
+  EXPECT_EQ(html.find("[figure omitted"), std::string::npos);
+  EXPECT_NE(html.find("flow onset = 36.5 deg"), std::string::npos);
 }

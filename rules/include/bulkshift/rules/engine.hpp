@@ -44,7 +44,8 @@ struct Finding {
 };
 
 /// Validates the sheet (FactError on a bad fact), then evaluates every rule of every ruleset
-/// (or only those whose ids are in `rulesetIds`, if not empty).
+/// (or only those whose ids are in `rulesetIds`, if not empty; an id the catalogue does not
+/// have throws std::invalid_argument naming it and the ids it has).
 std::vector<Finding> evaluate(const Catalogue& catalogue, const FactSheet& sheet,
                               const std::vector<std::string>& rulesetIds = {});
 

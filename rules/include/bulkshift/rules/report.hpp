@@ -68,16 +68,21 @@ struct Report {
 
 /// Fills rulesets (with hashes), findings, overall verdict, risk level and reasons,
 /// recommendations and the not-checked list from a catalogue and its findings.
-/// Overall: FAIL if any FAIL; else INCOMPLETE if any MANUAL; else PASS WITH WARNINGS if any
+/// Overall: FAIL if any FAIL; else INCOMPLETE if any MANUAL or none at all; else PASS WITH WARNINGS if any
 /// WARN; else PASS. Risk (from findings tagged "cargo_shift"): HIGH if one FAILs, MODERATE if
 /// one WARNs, UNKNOWN if none was evaluated (all N/A or MANUAL), else LOW.
 void summarise(Report& report, const Catalogue& catalogue, std::vector<Finding> findings,
                const std::vector<std::string>& rulesetIds = {});
+/// The overall verdict and the cargo-shift risk level of a list of findings, as summarise()
+/// sets them (reportFromJson checks a stored report's against its findings).
+OverallVerdict overallVerdictOf(const std::vector<Finding>& findings);
+RiskLevel riskLevelOf(const std::vector<Finding>& findings);
 
 /// Deterministic, pretty-printed JSON (schema_version 1). `findings` is a list of objects
 /// with rule_id, clause, verdict, required, attained (objects {value, unit} or null), ...
 std::string renderJson(const Report& report);
-/// The inverse of renderJson (throws CatalogueError with pointers on malformed input).
+/// The inverse of renderJson (throws CatalogueError with pointers on malformed input, and
+/// when the stored overall verdict or risk level is not the one its findings give).
 Report reportFromJson(const std::string& text);
 /// Self-contained HTML5: inline CSS and SVG, no external resource, no script; every text
 /// HTML-escaped. An SVG figure that carries a script, an event handler, a link or any URL is
