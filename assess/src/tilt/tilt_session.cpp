@@ -158,36 +158,32 @@ TiltResult tiltResultFromJson(const nlohmann::json& j) {
     // The rest of the protocol and the criteria as the run had them: the criterion texts and
     // the IMSBC lower bound (AngleStats::lowerBound at max_angle) are rebuilt from them, and a
     // result read back used to describe the default criteria rather than the run's.
-    auto angle = [&](const nlohmann::json& o, const char* name, double& to) {
-      if (o.contains(name) && o[name].is_number()) to = o[name].get<double>() * kDegToRad;
+    // One table: the field, where it goes, and its scale (kDegToRad for an angle, 1 otherwise).
+    struct Field {
+      const char* name;
+      double* to;
+      double scale;
     };
-    auto plain = [&](const nlohmann::json& o, const char* name, double& to) {
-      if (o.contains(name) && o[name].is_number()) to = o[name].get<double>();
+    auto read = [](const nlohmann::json& o, std::initializer_list<Field> fields) {
+      for (const Field& f : fields)
+        if (o.contains(f.name) && o[f.name].is_number()) *f.to = o[f.name].get<double>() * f.scale;
     };
-    angle(p, "max_angle_deg", r.protocol.maxAngle);
-    angle(p, "stop_after_failure_deg", r.protocol.stopAfterFailure);
-    if (p.contains("stop_after_failure_deg") && p["stop_after_failure_deg"].is_null()) r.protocol.stopAfterFailure = -1.0;
-    angle(p, "sample_deg", r.protocol.sampleAngle);
-    angle(p, "spin_up_deg", r.protocol.spinUpAngle);
-    angle(p, "step_rate_deg_per_s", r.protocol.stepRate);
-    angle(p, "coarse_step_deg", r.protocol.coarseStepAngle);
-    plain(p, "hold_ke_threshold", r.protocol.holdKeThreshold);
-    plain(p, "min_hold_s", r.protocol.minHold);
-    plain(p, "max_hold_s", r.protocol.maxHold);
-    plain(p, "coarse_quiet_share", r.protocol.coarseQuietShare);
+    TiltProtocol& q = r.protocol;
+    read(p, {{"max_angle_deg", &q.maxAngle, kDegToRad}, {"stop_after_failure_deg", &q.stopAfterFailure, kDegToRad},
+             {"sample_deg", &q.sampleAngle, kDegToRad}, {"spin_up_deg", &q.spinUpAngle, kDegToRad},
+             {"step_rate_deg_per_s", &q.stepRate, kDegToRad}, {"coarse_step_deg", &q.coarseStepAngle, kDegToRad},
+             {"hold_ke_threshold", &q.holdKeThreshold, 1.0}, {"min_hold_s", &q.minHold, 1.0},
+             {"max_hold_s", &q.maxHold, 1.0}, {"coarse_quiet_share", &q.coarseQuietShare, 1.0}});
+    if (p.contains("stop_after_failure_deg") && p["stop_after_failure_deg"].is_null()) q.stopAfterFailure = -1.0;
     where = "/criteria";
     if (j.contains("criteria")) {
-      const auto& c = j.at("criteria");
-      plain(c, "move_displacement_d", r.criteria.moveDisplacement);
-      plain(c, "motion_speed_sqrt_gd", r.criteria.motionSpeed);
-      plain(c, "moved_speed_sqrt_gd", r.criteria.movedSpeed);
-      plain(c, "heap_layers", r.criteria.heapLayers);
-      angle(c, "sustain_deg", r.criteria.sustain);
-      plain(c, "sustain_share", r.criteria.sustainShare);
-      plain(c, "heap_com_shift_d", r.criteria.heapComShift);
-      plain(c, "bulk_fraction", r.criteria.bulkFraction);
-      plain(c, "bulk_com_shift_l", r.criteria.bulkComShift);
-      angle(c, "after_failure_deg", r.criteria.afterFailure);
+      TiltCriteria& c = r.criteria;
+      read(j.at("criteria"),
+           {{"move_displacement_d", &c.moveDisplacement, 1.0}, {"motion_speed_sqrt_gd", &c.motionSpeed, 1.0},
+            {"moved_speed_sqrt_gd", &c.movedSpeed, 1.0}, {"heap_layers", &c.heapLayers, 1.0},
+            {"sustain_deg", &c.sustain, kDegToRad}, {"sustain_share", &c.sustainShare, 1.0},
+            {"heap_com_shift_d", &c.heapComShift, 1.0}, {"bulk_fraction", &c.bulkFraction, 1.0},
+            {"bulk_com_shift_l", &c.bulkComShift, 1.0}, {"after_failure_deg", &c.afterFailure, kDegToRad}});
     }
     where = "/seeds";
     const auto& seeds = j.at("seeds");
